@@ -1,0 +1,286 @@
+//! Free wedges of directions around a point where obstacle boundaries meet.
+//!
+//! At a point `x` on the boundary of one or more obstacles, the directions a path may take form
+//! a circle cut by *rays* (segment walls leaving `x`, polygon edges at `x`, the workspace wall)
+//! into *arcs*. An arc inside a polygon's interior (or outside the workspace) is occupied; every
+//! other arc is a free wedge. A path may pass through `x` only if it arrives and leaves within
+//! one closed free wedge: that is what makes touching obstacles a single barrier, while a lone
+//! vertex can still be grazed. Every comparison of directions is exact.
+
+use crate::predicates::orient;
+use glam::DVec2;
+use std::cmp::Ordering;
+
+/// A direction seen from a junction's centre `x`, represented so that comparisons stay exact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Dir {
+    /// From `x` toward this point.
+    Toward(DVec2),
+    /// From `x` away from this point (the direction of `x - p`).
+    Away(DVec2),
+    /// An axis direction: exactly one of the two components is ±1, the other 0.
+    Axis(i8, i8),
+}
+
+fn sign(o: Ordering) -> i8 {
+    o as i8
+}
+
+impl Dir {
+    /// Signs of the direction's x and y components (exact).
+    fn signs(self, x: DVec2) -> (i8, i8) {
+        match self {
+            Dir::Toward(p) => (sign(p.x.total_cmp(&x.x)), sign(p.y.total_cmp(&x.y))),
+            Dir::Away(p) => (sign(x.x.total_cmp(&p.x)), sign(x.y.total_cmp(&p.y))),
+            Dir::Axis(ax, ay) => (ax, ay),
+        }
+    }
+
+    /// 0 for angles in [0, π), 1 for [π, 2π).
+    fn half(self, x: DVec2) -> u8 {
+        let (sx, sy) = self.signs(x);
+        if sy > 0 || (sy == 0 && sx > 0) { 0 } else { 1 }
+    }
+}
+
+/// Sign of the cross product d1 × d2 (exact).
+fn cross(x: DVec2, d1: Dir, d2: Dir) -> i8 {
+    match (d1, d2) {
+        (Dir::Axis(ax, ay), Dir::Axis(bx, by)) => (ax * by - ay * bx).signum(),
+        (Dir::Axis(ax, ay), d) => {
+            let (sx, sy) = d.signs(x);
+            // One of ax, ay is zero, so the sign of ax*dy - ay*dx is the sign of one term.
+            (ax * sy - ay * sx).signum()
+        }
+        (d, Dir::Axis(..)) => -cross(x, d2, d),
+        (d1, d2) => {
+            let (a, fa) = match d1 {
+                Dir::Toward(a) => (a, 1),
+                Dir::Away(a) => (a, -1),
+                Dir::Axis(..) => unreachable!(),
+            };
+            let (b, fb) = match d2 {
+                Dir::Toward(b) => (b, 1),
+                Dir::Away(b) => (b, -1),
+                Dir::Axis(..) => unreachable!(),
+            };
+            sign(orient(x, a, b)) * fa * fb
+        }
+    }
+}
+
+/// Counter-clockwise angular order of directions around `x`, starting at angle 0 (exact).
+pub fn cmp_angle(x: DVec2, d1: Dir, d2: Dir) -> Ordering {
+    d1.half(x).cmp(&d2.half(x)).then_with(|| match cross(x, d1, d2) {
+        1 => Ordering::Less,
+        0 => Ordering::Equal,
+        _ => Ordering::Greater,
+    })
+}
+
+/// One obstacle's presence at a junction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Contact {
+    /// A wall ray from the centre (a segment leaving it).
+    Ray(Dir),
+    /// An occupied sector, counter-clockwise from the first ray to the second.
+    Sector(Dir, Dir),
+}
+
+/// The free wedges around one point. Build it with [`crate::World::junction`].
+#[derive(Debug, Clone)]
+pub struct Junction {
+    at: DVec2,
+    rays: Vec<Dir>,
+    occupied: Vec<bool>,
+    solid: bool,
+}
+
+/// Where a direction falls among a junction's rays.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Slot {
+    Ray(usize),
+    Arc(usize),
+}
+
+impl Junction {
+    /// A junction at `at` from the contacts of every obstacle touching it; `solid` when `at` is
+    /// strictly inside some obstacle (then no direction is free).
+    pub fn new(at: DVec2, contacts: &[Contact], solid: bool) -> Junction {
+        let mut rays = Vec::with_capacity(contacts.len() * 2);
+        for c in contacts {
+            match *c {
+                Contact::Ray(d) => rays.push(d),
+                Contact::Sector(a, b) => {
+                    rays.push(a);
+                    rays.push(b);
+                }
+            }
+        }
+        rays.sort_by(|&a, &b| cmp_angle(at, a, b));
+        rays.dedup_by(|a, b| cmp_angle(at, *a, *b) == Ordering::Equal);
+        let k = rays.len();
+        let mut j = Junction {
+            at,
+            occupied: vec![false; k],
+            rays,
+            solid,
+        };
+        for c in contacts {
+            if let Contact::Sector(a, b) = *c {
+                let (Slot::Ray(s), Slot::Ray(e)) = (j.slot(a), j.slot(b)) else {
+                    continue;
+                };
+                let mut i = s;
+                while i != e {
+                    j.occupied[i] = true;
+                    i = (i + 1) % k;
+                }
+            }
+        }
+        j
+    }
+
+    /// The centre.
+    pub fn at(&self) -> DVec2 {
+        self.at
+    }
+
+    /// Whether no obstacle touches the centre (every direction is free).
+    pub fn is_open(&self) -> bool {
+        self.rays.is_empty() && !self.solid
+    }
+
+    /// The number of arcs (free or occupied) between rays.
+    pub fn arc_count(&self) -> usize {
+        self.rays.len()
+    }
+
+    fn slot(&self, d: Dir) -> Slot {
+        let k = self.rays.len();
+        for (i, &r) in self.rays.iter().enumerate() {
+            match cmp_angle(self.at, d, r) {
+                Ordering::Equal => return Slot::Ray(i),
+                Ordering::Less => return Slot::Arc((i + k - 1) % k),
+                Ordering::Greater => {}
+            }
+        }
+        Slot::Arc(k - 1)
+    }
+
+    /// The free arcs whose closure holds `d` (at most two), as a bit mask over arc indices
+    /// (arcs beyond 63 share bit 63, which can only make two directions look compatible when
+    /// they are not if a single point has more than 63 rays).
+    fn free_mask(&self, d: Dir) -> u64 {
+        if self.solid {
+            return 0;
+        }
+        let k = self.rays.len();
+        if k == 0 {
+            return u64::MAX;
+        }
+        let bit = |i: usize| -> u64 {
+            if self.occupied[i] { 0 } else { 1u64 << i.min(63) }
+        };
+        match self.slot(d) {
+            Slot::Arc(i) => bit(i),
+            Slot::Ray(i) => bit(i) | bit((i + k - 1) % k),
+        }
+    }
+
+    /// Whether a path may leave (or arrive) in direction `d`.
+    pub fn admits(&self, d: Dir) -> bool {
+        self.free_mask(d) != 0
+    }
+
+    /// Whether a path may arrive from direction `a` and leave in direction `b` (both seen from
+    /// the centre): they must share a closed free wedge.
+    pub fn admits_pair(&self, a: Dir, b: Dir) -> bool {
+        self.free_mask(a) & self.free_mask(b) != 0
+    }
+
+    /// Whether the closed arc `arc` holds `d` and is free.
+    pub fn arc_admits(&self, arc: usize, d: Dir) -> bool {
+        self.free_mask(d) & (1u64 << arc.min(63)) != 0
+    }
+
+    /// Free arcs wider than π: the only wedges a shortest path can bend in (a bend in a
+    /// narrower wedge can always be cut short through free space).
+    pub fn wide_free_arcs(&self) -> impl Iterator<Item = usize> + '_ {
+        let k = self.rays.len();
+        (0..k).filter(move |&i| {
+            !self.solid
+                && !self.occupied[i]
+                && (k == 1 || cross(self.at, self.rays[i], self.rays[(i + 1) % k]) < 0)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    #[test]
+    fn angular_order_is_counter_clockwise_from_east() {
+        let x = v(0., 0.);
+        let ds = [
+            Dir::Toward(v(1., 0.)),
+            Dir::Toward(v(1., 1.)),
+            Dir::Axis(0, 1),
+            Dir::Toward(v(-1., 0.)),
+            Dir::Away(v(1., 1.)),
+            Dir::Toward(v(0., -3.)),
+        ];
+        for w in ds.windows(2) {
+            assert_eq!(cmp_angle(x, w[0], w[1]), Ordering::Less, "{w:?}");
+        }
+        assert_eq!(
+            cmp_angle(x, Dir::Axis(-1, 0), Dir::Toward(v(-5., 0.))),
+            Ordering::Equal
+        );
+    }
+
+    #[test]
+    fn lone_segment_endpoint_can_be_grazed_from_any_side() {
+        let x = v(0., 0.);
+        let j = Junction::new(x, &[Contact::Ray(Dir::Toward(v(0., 1.)))], false);
+        assert!(j.admits_pair(Dir::Toward(v(-1., 1.)), Dir::Toward(v(1., 1.))));
+        assert_eq!(j.wide_free_arcs().count(), 1);
+    }
+
+    #[test]
+    fn two_walls_meeting_at_a_point_split_it_into_two_wedges() {
+        let x = v(0., 0.);
+        let j = Junction::new(
+            x,
+            &[
+                Contact::Ray(Dir::Toward(v(0., 1.))),
+                Contact::Ray(Dir::Toward(v(0., -1.))),
+            ],
+            false,
+        );
+        assert!(!j.admits_pair(Dir::Toward(v(-1., 0.)), Dir::Toward(v(1., 0.))));
+        assert!(j.admits_pair(Dir::Toward(v(-1., 1.)), Dir::Toward(v(-1., -1.))));
+        // Sliding along the wall belongs to both closed wedges.
+        assert!(j.admits_pair(Dir::Toward(v(0., 2.)), Dir::Toward(v(1., 0.))));
+    }
+
+    #[test]
+    fn polygon_corner_blocks_its_interior_sector() {
+        // Unit square corner at the origin, interior toward +x,+y.
+        let x = v(0., 0.);
+        let j = Junction::new(
+            x,
+            &[Contact::Sector(Dir::Toward(v(1., 0.)), Dir::Toward(v(0., 1.)))],
+            false,
+        );
+        assert!(!j.admits(Dir::Toward(v(1., 1.))));
+        assert!(j.admits(Dir::Toward(v(1., 0.))));
+        assert!(j.admits(Dir::Toward(v(-1., 1.))));
+        assert_eq!(j.wide_free_arcs().count(), 1);
+    }
+}

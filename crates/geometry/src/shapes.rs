@@ -1,0 +1,442 @@
+//! Segments, simple polygons, obstacles and the workspace rectangle, each validated on
+//! construction so that the rest of the crate can rely on their invariants.
+
+use crate::predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
+use glam::DVec2;
+use std::cmp::Ordering;
+use std::fmt;
+
+/// An axis-aligned bounding box, used for cheap rejection before any exact test.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aabb {
+    /// Lower-left corner.
+    pub min: DVec2,
+    /// Upper-right corner.
+    pub max: DVec2,
+}
+
+impl Aabb {
+    /// The smallest box holding every point (`points` must be non-empty).
+    pub fn of(points: &[DVec2]) -> Aabb {
+        let mut b = Aabb {
+            min: points[0],
+            max: points[0],
+        };
+        for &p in &points[1..] {
+            b.min = b.min.min(p);
+            b.max = b.max.max(p);
+        }
+        b
+    }
+
+    /// The box of the segment pq.
+    #[inline]
+    pub fn of_segment(p: DVec2, q: DVec2) -> Aabb {
+        Aabb {
+            min: p.min(q),
+            max: p.max(q),
+        }
+    }
+
+    /// Whether the closed boxes share a point.
+    #[inline]
+    pub fn overlaps(&self, o: &Aabb) -> bool {
+        self.min.x <= o.max.x && o.min.x <= self.max.x && self.min.y <= o.max.y && o.min.y <= self.max.y
+    }
+
+    /// Whether the closed box holds `p`.
+    #[inline]
+    pub fn contains(&self, p: DVec2) -> bool {
+        p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y
+    }
+}
+
+/// Why a shape or workspace was refused.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ShapeError {
+    /// A coordinate is NaN or infinite.
+    NonFinite {
+        /// Index of the offending vertex.
+        vertex: usize,
+    },
+    /// A segment whose endpoints coincide.
+    ZeroLengthSegment,
+    /// A polygon needs at least three vertices.
+    TooFewVertices {
+        /// How many were given.
+        got: usize,
+    },
+    /// Two consecutive polygon vertices coincide.
+    ZeroLengthEdge {
+        /// Index of the edge (from vertex `edge` to vertex `edge + 1`).
+        edge: usize,
+    },
+    /// All polygon vertices lie on one line.
+    ZeroArea,
+    /// Two polygon edges meet where they should not (cross, touch or overlap).
+    EdgesCross {
+        /// The lower edge index.
+        a: usize,
+        /// The higher edge index.
+        b: usize,
+    },
+    /// The workspace rectangle is empty, inverted or not finite.
+    BadWorkspace,
+}
+
+impl fmt::Display for ShapeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ShapeError::NonFinite { vertex } => {
+                write!(f, "vertices[{vertex}] is not a finite number")
+            }
+            ShapeError::ZeroLengthSegment => write!(f, "segment has zero length"),
+            ShapeError::TooFewVertices { got } => {
+                write!(f, "polygon needs at least 3 vertices, got {got}")
+            }
+            ShapeError::ZeroLengthEdge { edge } => {
+                write!(f, "polygon edge {edge} has zero length (repeated vertex)")
+            }
+            ShapeError::ZeroArea => write!(f, "polygon has zero area (all vertices collinear)"),
+            ShapeError::EdgesCross { a, b } => write!(f, "polygon edges {a} and {b} cross"),
+            ShapeError::BadWorkspace => {
+                write!(f, "workspace needs finite min < max in both coordinates")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ShapeError {}
+
+fn check_finite(points: &[DVec2]) -> Result<(), ShapeError> {
+    match points.iter().position(|p| !p.is_finite()) {
+        Some(vertex) => Err(ShapeError::NonFinite { vertex }),
+        None => Ok(()),
+    }
+}
+
+/// A line segment: the paper's linear obstacle (set L).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Segment {
+    ends: [DVec2; 2],
+}
+
+impl Segment {
+    /// A segment between two distinct finite points.
+    pub fn new(a: DVec2, b: DVec2) -> Result<Segment, ShapeError> {
+        check_finite(&[a, b])?;
+        if a == b {
+            return Err(ShapeError::ZeroLengthSegment);
+        }
+        Ok(Segment { ends: [a, b] })
+    }
+
+    /// The two endpoints, as given.
+    pub fn ends(&self) -> &[DVec2; 2] {
+        &self.ends
+    }
+}
+
+/// A simple polygon (no two edges meet except consecutive ones at their shared vertex): the
+/// paper's planar obstacle (set S). Convex or not, clockwise or counter-clockwise.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polygon {
+    vertices: Vec<DVec2>,
+    ccw: bool,
+}
+
+impl Polygon {
+    /// Validates and builds a polygon. The vertex order is kept as given.
+    ///
+    /// Validation is exact (orientation predicates) and costs O(n²) edge pairs, which is
+    /// nothing for the obstacle sizes path planning uses.
+    pub fn new(vertices: Vec<DVec2>) -> Result<Polygon, ShapeError> {
+        check_finite(&vertices)?;
+        let n = vertices.len();
+        if n < 3 {
+            return Err(ShapeError::TooFewVertices { got: n });
+        }
+        for i in 0..n {
+            if vertices[i] == vertices[(i + 1) % n] {
+                return Err(ShapeError::ZeroLengthEdge { edge: i });
+            }
+        }
+        let a = vertices[0];
+        let b = vertices[1];
+        if vertices[2..]
+            .iter()
+            .all(|&c| orient(a, b, c) == Ordering::Equal)
+        {
+            return Err(ShapeError::ZeroArea);
+        }
+        for i in 0..n {
+            let (a0, a1) = (vertices[i], vertices[(i + 1) % n]);
+            for j in (i + 1)..n {
+                let (b0, b1) = (vertices[j], vertices[(j + 1) % n]);
+                let adjacent = j == i + 1 || (i == 0 && j == n - 1);
+                let bad = if adjacent {
+                    // Consecutive edges share one vertex; they are bad only if they fold back
+                    // onto each other (a zero-angle spike).
+                    let (shared, p, q) = if j == i + 1 { (a1, a0, b1) } else { (a0, a1, b0) };
+                    orient(p, shared, q) == Ordering::Equal
+                        && (collinear_between(shared, p, q) || collinear_between(shared, q, p))
+                } else {
+                    segments_meet(a0, a1, b0, b1) != SegmentsMeet::Apart
+                };
+                if bad {
+                    return Err(ShapeError::EdgesCross { a: i, b: j });
+                }
+            }
+        }
+        // The lowest (then leftmost) vertex is convex, so its turn gives the orientation exactly.
+        let lo = (0..n)
+            .min_by(|&i, &j| {
+                let (p, q) = (vertices[i], vertices[j]);
+                p.y.total_cmp(&q.y).then(p.x.total_cmp(&q.x))
+            })
+            .unwrap_or(0);
+        let ccw = orient(vertices[(lo + n - 1) % n], vertices[lo], vertices[(lo + 1) % n])
+            == Ordering::Greater;
+        Ok(Polygon { vertices, ccw })
+    }
+
+    /// The vertices, in the order given.
+    pub fn vertices(&self) -> &[DVec2] {
+        &self.vertices
+    }
+
+    /// Whether the vertices were given counter-clockwise.
+    pub fn is_ccw(&self) -> bool {
+        self.ccw
+    }
+
+    /// The neighbours of vertex `i` in counter-clockwise order: (previous, next), so that the
+    /// interior lies to the left of previous → vertex → next.
+    pub fn ccw_neighbours(&self, i: usize) -> (DVec2, DVec2) {
+        let n = self.vertices.len();
+        let prev = self.vertices[(i + n - 1) % n];
+        let next = self.vertices[(i + 1) % n];
+        if self.ccw { (prev, next) } else { (next, prev) }
+    }
+
+    /// Edge `i` directed counter-clockwise (interior on its left).
+    pub fn ccw_edge(&self, i: usize) -> (DVec2, DVec2) {
+        let n = self.vertices.len();
+        let (a, b) = (self.vertices[i], self.vertices[(i + 1) % n]);
+        if self.ccw { (a, b) } else { (b, a) }
+    }
+
+    /// Where `x` lies relative to the polygon, decided exactly (winding number on orient2d).
+    pub fn locate(&self, x: DVec2) -> Location {
+        let n = self.vertices.len();
+        let mut winding = 0i32;
+        for i in 0..n {
+            let a = self.vertices[i];
+            let b = self.vertices[(i + 1) % n];
+            if on_segment(a, b, x) {
+                return Location::Boundary;
+            }
+            if a.y <= x.y {
+                if b.y > x.y && orient(a, b, x) == Ordering::Greater {
+                    winding += 1;
+                }
+            } else if b.y <= x.y && orient(a, b, x) == Ordering::Less {
+                winding -= 1;
+            }
+        }
+        if winding != 0 {
+            Location::Inside
+        } else {
+            Location::Outside
+        }
+    }
+
+    /// The centroid of the enclosed area (the reference point for rigid motion).
+    pub fn centroid(&self) -> DVec2 {
+        let n = self.vertices.len();
+        let o = self.vertices[0];
+        let (mut area2, mut c) = (0.0, DVec2::ZERO);
+        for i in 0..n {
+            let a = self.vertices[i] - o;
+            let b = self.vertices[(i + 1) % n] - o;
+            let cr = a.perp_dot(b);
+            area2 += cr;
+            c += (a + b) * cr;
+        }
+        o + c / (3.0 * area2)
+    }
+}
+
+/// Where a point lies relative to a closed region.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Location {
+    /// Strictly inside.
+    Inside,
+    /// On the boundary.
+    Boundary,
+    /// Strictly outside.
+    Outside,
+}
+
+/// An obstacle: linear (a segment, the paper's set L) or planar (a simple polygon, set S).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Obstacle {
+    /// A wall of zero thickness.
+    Linear(Segment),
+    /// A solid simple polygon.
+    Planar(Polygon),
+}
+
+impl Obstacle {
+    /// The vertices (a segment's two endpoints, or a polygon's corners), as given.
+    pub fn vertices(&self) -> &[DVec2] {
+        match self {
+            Obstacle::Linear(s) => s.ends(),
+            Obstacle::Planar(p) => p.vertices(),
+        }
+    }
+
+    /// The bounding box.
+    pub fn aabb(&self) -> Aabb {
+        Aabb::of(self.vertices())
+    }
+
+    /// The number of edges: 1 for a segment, n for a polygon.
+    pub fn edge_count(&self) -> usize {
+        match self {
+            Obstacle::Linear(_) => 1,
+            Obstacle::Planar(p) => p.vertices().len(),
+        }
+    }
+
+    /// Edge `i` as its two endpoints.
+    #[inline]
+    pub fn edge(&self, i: usize) -> (DVec2, DVec2) {
+        let v = self.vertices();
+        (v[i], v[(i + 1) % v.len()])
+    }
+
+    /// The edges as endpoint pairs.
+    pub fn edges(&self) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
+        (0..self.edge_count()).map(move |i| self.edge(i))
+    }
+}
+
+/// The bounded rectangular workspace the robot may not leave.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Workspace {
+    min: DVec2,
+    max: DVec2,
+}
+
+impl Workspace {
+    /// A workspace with finite corners and positive extent in both coordinates.
+    pub fn new(min: DVec2, max: DVec2) -> Result<Workspace, ShapeError> {
+        if !min.is_finite() || !max.is_finite() || min.x >= max.x || min.y >= max.y {
+            return Err(ShapeError::BadWorkspace);
+        }
+        Ok(Workspace { min, max })
+    }
+
+    /// Lower-left corner.
+    pub fn min(&self) -> DVec2 {
+        self.min
+    }
+
+    /// Upper-right corner.
+    pub fn max(&self) -> DVec2 {
+        self.max
+    }
+
+    /// Whether the closed rectangle holds `p`.
+    #[inline]
+    pub fn contains(&self, p: DVec2) -> bool {
+        Aabb {
+            min: self.min,
+            max: self.max,
+        }
+        .contains(p)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pts(v: &[(f64, f64)]) -> Vec<DVec2> {
+        v.iter().map(|&(x, y)| DVec2::new(x, y)).collect()
+    }
+
+    #[test]
+    fn polygon_orientation_either_way() {
+        let ccw = Polygon::new(pts(&[(0., 0.), (1., 0.), (1., 1.), (0., 1.)])).unwrap();
+        assert!(ccw.is_ccw());
+        let cw = Polygon::new(pts(&[(0., 0.), (0., 1.), (1., 1.), (1., 0.)])).unwrap();
+        assert!(!cw.is_ccw());
+    }
+
+    #[test]
+    fn polygon_bowtie_is_refused_with_edge_indices() {
+        let e = Polygon::new(pts(&[(0., 0.), (2., 2.), (2., 0.), (0., 2.)])).unwrap_err();
+        assert_eq!(e, ShapeError::EdgesCross { a: 0, b: 2 });
+        assert_eq!(e.to_string(), "polygon edges 0 and 2 cross");
+    }
+
+    #[test]
+    fn polygon_degenerate_cases_are_refused() {
+        assert_eq!(
+            Polygon::new(pts(&[(0., 0.), (1., 0.)])).unwrap_err(),
+            ShapeError::TooFewVertices { got: 2 }
+        );
+        assert_eq!(
+            Polygon::new(pts(&[(0., 0.), (1., 1.), (2., 2.)])).unwrap_err(),
+            ShapeError::ZeroArea
+        );
+        assert_eq!(
+            Polygon::new(pts(&[(0., 0.), (1., 0.), (1., 0.), (0., 1.)])).unwrap_err(),
+            ShapeError::ZeroLengthEdge { edge: 1 }
+        );
+        // A spike folding back on its own edge.
+        assert!(matches!(
+            Polygon::new(pts(&[(0., 0.), (2., 0.), (1., 0.), (1., 1.)])).unwrap_err(),
+            ShapeError::EdgesCross { .. }
+        ));
+        assert_eq!(
+            Polygon::new(pts(&[(0., 0.), (f64::NAN, 0.), (0., 1.)])).unwrap_err(),
+            ShapeError::NonFinite { vertex: 1 }
+        );
+    }
+
+    #[test]
+    fn polygon_with_collinear_consecutive_edges_is_accepted() {
+        let p = Polygon::new(pts(&[(0., 0.), (1., 0.), (2., 0.), (2., 1.), (0., 1.)])).unwrap();
+        assert_eq!(p.locate(DVec2::new(1.0, 0.0)), Location::Boundary);
+        assert_eq!(p.locate(DVec2::new(1.0, 0.5)), Location::Inside);
+    }
+
+    #[test]
+    fn locate_in_a_non_convex_polygon() {
+        // A U open to the top.
+        let u = Polygon::new(pts(&[
+            (0., 0.),
+            (3., 0.),
+            (3., 3.),
+            (2., 3.),
+            (2., 1.),
+            (1., 1.),
+            (1., 3.),
+            (0., 3.),
+        ]))
+        .unwrap();
+        assert_eq!(u.locate(DVec2::new(1.5, 2.0)), Location::Outside);
+        assert_eq!(u.locate(DVec2::new(0.5, 2.0)), Location::Inside);
+        assert_eq!(u.locate(DVec2::new(1.5, 1.0)), Location::Boundary);
+        assert_eq!(u.locate(DVec2::new(2.0, 3.0)), Location::Boundary);
+    }
+
+    #[test]
+    fn centroid_of_a_square() {
+        let s = Polygon::new(pts(&[(1., 1.), (3., 1.), (3., 3.), (1., 3.)])).unwrap();
+        assert!((s.centroid() - DVec2::new(2.0, 2.0)).length() < 1e-12);
+    }
+}
