@@ -1,0 +1,237 @@
+//! Seeded random scenarios: the worlds of the paper's Table 3 experiments.
+
+use crate::model::{Kind, ObstacleSpec, Scenario, WorkspaceSpec};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::f64::consts::TAU;
+use std::fmt;
+
+/// What to generate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GenParams {
+    /// Number of obstacles.
+    pub obstacles: usize,
+    /// Total number of vertices over all obstacles (a segment has 2, a polygon at least 3).
+    pub vertices: usize,
+    /// The seed; the same parameters always give the same scenario.
+    pub seed: u64,
+    /// Side of the square workspace, in metres.
+    pub size: f64,
+}
+
+/// Why the parameters cannot be met.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GenError {
+    /// Fewer than two vertices per obstacle.
+    TooFewVertices {
+        /// The obstacles asked for.
+        obstacles: usize,
+        /// The vertices asked for.
+        vertices: usize,
+    },
+    /// The size is not a positive finite number.
+    BadSize,
+    /// No placement without overlap was found (too many obstacles for the workspace).
+    Crowded,
+}
+
+impl fmt::Display for GenError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            GenError::TooFewVertices { obstacles, vertices } => write!(
+                f,
+                "vertices: {vertices} vertices cannot make {obstacles} obstacles (at least 2 each)"
+            ),
+            GenError::BadSize => write!(f, "size: must be a positive finite number"),
+            GenError::Crowded => write!(f, "obstacles: too many to place without overlap"),
+        }
+    }
+}
+
+impl std::error::Error for GenError {}
+
+/// Share of obstacles that are segments, when the vertex budget allows it.
+const SEGMENT_SHARE: f64 = 0.3;
+/// Coordinates are rounded to this many decimals so the files stay readable.
+const DECIMALS: f64 = 1000.0;
+/// Placement attempts per obstacle before it is shrunk.
+const ATTEMPTS: usize = 400;
+
+fn round(x: f64) -> f64 {
+    (x * DECIMALS).round() / DECIMALS
+}
+
+/// A random scenario: `obstacles` obstacles with `vertices` vertices in all, a mix of segments,
+/// convex and star-shaped simple polygons, placed without overlap; the start near the left wall
+/// and the goal near the right wall, both in free space.
+pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
+    let GenParams {
+        obstacles: n,
+        vertices: total,
+        seed,
+        size,
+    } = *params;
+    if total < 2 * n {
+        return Err(GenError::TooFewVertices {
+            obstacles: n,
+            vertices: total,
+        });
+    }
+    if !(size.is_finite() && size > 0.0) {
+        return Err(GenError::BadSize);
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+
+    // Vertex budget: segments take 2, polygons 3 plus a random share of the rest.
+    let mut segments = ((n as f64) * SEGMENT_SHARE).round() as usize;
+    segments = segments.max((3 * n).saturating_sub(total)).min(n);
+    if segments == n && total > 2 * n {
+        segments = n - 1;
+    }
+    let polygons = n - segments;
+    let mut counts = vec![2usize; segments];
+    counts.extend(std::iter::repeat_n(3usize, polygons));
+    let mut spare = total - 2 * segments - 3 * polygons;
+    if polygons == 0 {
+        spare = 0;
+    }
+    while spare > 0 {
+        let k = segments + rng.random_range(0..polygons);
+        counts[k] += 1;
+        spare -= 1;
+    }
+    // Interleave kinds so that segments are not all first.
+    for i in (1..counts.len()).rev() {
+        let j = rng.random_range(0..=i);
+        counts.swap(i, j);
+    }
+
+    let margin = size * 0.05;
+    let start = [round(margin), round(rng.random_range(0.1..0.9) * size)];
+    let goal = [round(size - margin), round(rng.random_range(0.1..0.9) * size)];
+    let reserved = [(start, margin * 0.6), (goal, margin * 0.6)];
+
+    // Radius scale: the discs together cover about a third of the workspace.
+    let base_r = size * 0.33 / (n.max(1) as f64).sqrt();
+    let gap = size * 0.005;
+    let mut discs: Vec<([f64; 2], f64)> = Vec::new();
+    let mut specs = Vec::with_capacity(n);
+    for &k in &counts {
+        let mut r = base_r * rng.random_range(0.6..1.0);
+        let mut placed = None;
+        'shrink: for _ in 0..8 {
+            for _ in 0..ATTEMPTS {
+                let lo = r + gap;
+                let hi = size - r - gap;
+                if lo >= hi {
+                    break;
+                }
+                let c = [rng.random_range(lo..hi), rng.random_range(lo..hi)];
+                let clear = discs
+                    .iter()
+                    .chain(reserved.iter())
+                    .all(|(d, dr)| ((c[0] - d[0]).powi(2) + (c[1] - d[1]).powi(2)).sqrt() > r + dr + gap);
+                if !clear {
+                    continue;
+                }
+                let spec = shape(&mut rng, k, c, r);
+                if spec.build().is_ok() {
+                    placed = Some((c, spec));
+                    break 'shrink;
+                }
+            }
+            r *= 0.8;
+        }
+        let (c, spec) = placed.ok_or(GenError::Crowded)?;
+        discs.push((c, r));
+        specs.push(spec);
+    }
+    Ok(Scenario {
+        workspace: WorkspaceSpec {
+            min: [0.0, 0.0],
+            max: [size, size],
+        },
+        start,
+        goal,
+        obstacles: specs,
+    })
+}
+
+/// One obstacle with `k` vertices inside the disc (c, r).
+fn shape(rng: &mut ChaCha8Rng, k: usize, c: [f64; 2], r: f64) -> ObstacleSpec {
+    let at = |a: f64, rad: f64| [round(c[0] + rad * a.cos()), round(c[1] + rad * a.sin())];
+    if k == 2 {
+        let a = rng.random_range(0.0..TAU);
+        return ObstacleSpec {
+            kind: Kind::Segment,
+            vertices: vec![at(a, r), at(a + std::f64::consts::PI, r)],
+        };
+    }
+    // Angles: k sorted draws with a minimum gap, so the polygon is star-shaped and simple.
+    let min_gap = TAU / (k as f64) * 0.3;
+    let free = TAU - min_gap * k as f64;
+    let mut cuts: Vec<f64> = (0..k).map(|_| rng.random_range(0.0..free)).collect();
+    cuts.sort_by(f64::total_cmp);
+    let offset = rng.random_range(0.0..TAU);
+    let convex = rng.random_bool(0.5);
+    let vertices = cuts
+        .iter()
+        .enumerate()
+        .map(|(i, &t)| {
+            let rad = if convex { r } else { r * rng.random_range(0.35..1.0) };
+            at(offset + t + min_gap * i as f64, rad)
+        })
+        .collect();
+    ObstacleSpec {
+        kind: Kind::Polygon,
+        vertices,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(n: usize, v: usize, seed: u64) -> GenParams {
+        GenParams {
+            obstacles: n,
+            vertices: v,
+            seed,
+            size: 100.0,
+        }
+    }
+
+    #[test]
+    fn generated_scenarios_meet_the_counts_and_validate() {
+        for (n, v) in [(10, 50), (50, 250), (1, 2), (3, 7), (5, 10)] {
+            for seed in 0..5 {
+                let s = generate(&params(n, v, seed)).unwrap();
+                assert_eq!(s.obstacles.len(), n);
+                assert_eq!(s.obstacles.iter().map(|o| o.vertices.len()).sum::<usize>(), v);
+                s.validate().unwrap();
+            }
+        }
+    }
+
+    #[test]
+    fn same_seed_same_bytes() {
+        let a = generate(&params(10, 50, 7)).unwrap().to_json();
+        assert_eq!(a, generate(&params(10, 50, 7)).unwrap().to_json());
+        assert_ne!(a, generate(&params(10, 50, 8)).unwrap().to_json());
+    }
+
+    #[test]
+    fn mix_has_segments_and_polygons() {
+        let s = generate(&params(10, 50, 1)).unwrap();
+        assert!(s.obstacles.iter().any(|o| o.kind == Kind::Segment));
+        assert!(s.obstacles.iter().any(|o| o.kind == Kind::Polygon));
+    }
+
+    #[test]
+    fn impossible_budgets_are_refused() {
+        assert!(matches!(
+            generate(&params(10, 15, 1)),
+            Err(GenError::TooFewVertices { .. })
+        ));
+    }
+}
