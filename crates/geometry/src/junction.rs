@@ -71,7 +71,38 @@ fn cross(x: DVec2, d1: Dir, d2: Dir) -> i8 {
 
 /// Counter-clockwise angular order of directions around `x`, starting at angle 0 (exact).
 pub fn cmp_angle(x: DVec2, d1: Dir, d2: Dir) -> Ordering {
-    d1.half(x).cmp(&d2.half(x)).then_with(|| match cross(x, d1, d2) {
+    d1.half(x)
+        .cmp(&d2.half(x))
+        .then_with(|| match cross(x, d1, d2) {
+            1 => Ordering::Less,
+            0 => Ordering::Equal,
+            _ => Ordering::Greater,
+        })
+}
+
+/// Side bit: the path may be pushed off to its left (relative to its direction of travel).
+pub const LEFT: u8 = 1;
+/// Side bit: the path may be pushed off to its right.
+pub const RIGHT: u8 = 2;
+/// Both sides.
+pub const BOTH: u8 = LEFT | RIGHT;
+
+/// Whether `a` and `b` point the same way (exact; only meaningful when collinear).
+fn same_dir(x: DVec2, a: Dir, b: Dir) -> bool {
+    cross(x, a, b) == 0 && a.signs(x) == b.signs(x)
+}
+
+/// Order of `a` and `b` by their counter-clockwise angle from `reference`, in [0, 2π) (exact).
+fn cmp_from(x: DVec2, reference: Dir, a: Dir, b: Dir) -> Ordering {
+    let half = |d: Dir| -> u8 {
+        let c = cross(x, reference, d);
+        if c > 0 || (c == 0 && same_dir(x, reference, d)) {
+            0
+        } else {
+            1
+        }
+    };
+    half(a).cmp(&half(b)).then_with(|| match cross(x, a, b) {
         1 => Ordering::Less,
         0 => Ordering::Equal,
         _ => Ordering::Greater,
@@ -180,11 +211,91 @@ impl Junction {
             return u64::MAX;
         }
         let bit = |i: usize| -> u64 {
-            if self.occupied[i] { 0 } else { 1u64 << i.min(63) }
+            if self.occupied[i] {
+                0
+            } else {
+                1u64 << i.min(63)
+            }
         };
         match self.slot(d) {
             Slot::Arc(i) => bit(i),
             Slot::Ray(i) => bit(i) | bit((i + k - 1) % k),
+        }
+    }
+
+    fn arc_free(&self, i: usize) -> bool {
+        !self.occupied[i]
+    }
+
+    /// The arc just counter-clockwise of `d`.
+    fn arc_after(&self, d: Dir) -> usize {
+        match self.slot(d) {
+            Slot::Ray(i) | Slot::Arc(i) => i,
+        }
+    }
+
+    /// The arc just clockwise of `d`.
+    fn arc_before(&self, d: Dir) -> usize {
+        let k = self.rays.len();
+        match self.slot(d) {
+            Slot::Ray(i) => (i + k - 1) % k,
+            Slot::Arc(i) => i,
+        }
+    }
+
+    /// Whether the open counter-clockwise sector from `a` to `b` is free: no ray strictly
+    /// inside it, and not occupied.
+    fn sector_free(&self, a: Dir, b: Dir) -> bool {
+        if same_dir(self.at, a, b) {
+            // An empty sector: the path turns straight back on itself on this side.
+            return true;
+        }
+        let inside = self
+            .rays
+            .iter()
+            .any(|&r| !same_dir(self.at, a, r) && cmp_from(self.at, a, r, b) == Ordering::Less);
+        !inside && self.arc_free(self.arc_after(a))
+    }
+
+    /// The sides ([`LEFT`], [`RIGHT`]) to which a path through the centre may be pushed off
+    /// into free space, arriving from direction `from` and leaving toward `to` (both seen from
+    /// the centre; `None` at the path's start or end). Zero means the path cannot pass here.
+    pub fn sides(&self, from: Option<Dir>, to: Option<Dir>) -> u8 {
+        if self.solid {
+            return 0;
+        }
+        if self.rays.is_empty() {
+            return BOTH;
+        }
+        let bit = |ok: bool, b: u8| if ok { b } else { 0 };
+        match (from, to) {
+            (None, None) => BOTH,
+            (None, Some(d)) => {
+                bit(self.arc_free(self.arc_after(d)), LEFT)
+                    | bit(self.arc_free(self.arc_before(d)), RIGHT)
+            }
+            (Some(r), None) => {
+                bit(self.arc_free(self.arc_before(r)), LEFT)
+                    | bit(self.arc_free(self.arc_after(r)), RIGHT)
+            }
+            (Some(r), Some(d)) => {
+                bit(self.sector_free(d, r), LEFT) | bit(self.sector_free(r, d), RIGHT)
+            }
+        }
+    }
+
+    /// The sides of a path in wedge `arc` that leaves the centre toward `d` (`leaving`), or
+    /// arrives at it from `d` (seen from the centre): [`BOTH`] unless `d` runs along one of the
+    /// wedge's bounding rays, where the wedge fixes the side.
+    pub fn arc_sides(&self, arc: usize, d: Dir, leaving: bool) -> u8 {
+        let k = self.rays.len();
+        match self.slot(d) {
+            Slot::Arc(_) => BOTH,
+            Slot::Ray(i) => {
+                let before = (i + k - 1) % k;
+                let (l, r) = if leaving { (i, before) } else { (before, i) };
+                (if arc == l { LEFT } else { 0 }) | (if arc == r { RIGHT } else { 0 })
+            }
         }
     }
 
@@ -275,7 +386,10 @@ mod tests {
         let x = v(0., 0.);
         let j = Junction::new(
             x,
-            &[Contact::Sector(Dir::Toward(v(1., 0.)), Dir::Toward(v(0., 1.)))],
+            &[Contact::Sector(
+                Dir::Toward(v(1., 0.)),
+                Dir::Toward(v(0., 1.)),
+            )],
             false,
         );
         assert!(!j.admits(Dir::Toward(v(1., 1.))));

@@ -36,7 +36,7 @@ mod shapes;
 mod world;
 
 pub use glam::DVec2;
-pub use junction::{Contact, Dir, Junction, cmp_angle};
+pub use junction::{BOTH, Contact, Dir, Junction, LEFT, RIGHT, cmp_angle};
 pub use predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
 pub use shapes::{Aabb, Location, Obstacle, Polygon, Segment, ShapeError, Workspace};
-pub use world::{Defect, World, dis};
+pub use world::{Defect, LegProfile, World, dis};

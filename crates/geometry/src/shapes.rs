@@ -41,7 +41,10 @@ impl Aabb {
     /// Whether the closed boxes share a point.
     #[inline]
     pub fn overlaps(&self, o: &Aabb) -> bool {
-        self.min.x <= o.max.x && o.min.x <= self.max.x && self.min.y <= o.max.y && o.min.y <= self.max.y
+        self.min.x <= o.max.x
+            && o.min.x <= self.max.x
+            && self.min.y <= o.max.y
+            && o.min.y <= self.max.y
     }
 
     /// Whether the closed box holds `p`.
@@ -177,7 +180,11 @@ impl Polygon {
                 let bad = if adjacent {
                     // Consecutive edges share one vertex; they are bad only if they fold back
                     // onto each other (a zero-angle spike).
-                    let (shared, p, q) = if j == i + 1 { (a1, a0, b1) } else { (a0, a1, b0) };
+                    let (shared, p, q) = if j == i + 1 {
+                        (a1, a0, b1)
+                    } else {
+                        (a0, a1, b0)
+                    };
                     orient(p, shared, q) == Ordering::Equal
                         && (collinear_between(shared, p, q) || collinear_between(shared, q, p))
                 } else {
@@ -195,8 +202,11 @@ impl Polygon {
                 p.y.total_cmp(&q.y).then(p.x.total_cmp(&q.x))
             })
             .unwrap_or(0);
-        let ccw = orient(vertices[(lo + n - 1) % n], vertices[lo], vertices[(lo + 1) % n])
-            == Ordering::Greater;
+        let ccw = orient(
+            vertices[(lo + n - 1) % n],
+            vertices[lo],
+            vertices[(lo + 1) % n],
+        ) == Ordering::Greater;
         Ok(Polygon { vertices, ccw })
     }
 

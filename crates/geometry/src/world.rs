@@ -1,7 +1,7 @@
 //! The static world: a workspace and its obstacles, with the paper's `reach(p, q)`.
 
-use crate::junction::{Contact, Dir, Junction};
-use crate::predicates::{SegmentsMeet, on_segment, orient, segments_meet};
+use crate::junction::{BOTH, Contact, Dir, Junction};
+use crate::predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
 use crate::shapes::{Aabb, Location, Obstacle, Workspace};
 use glam::DVec2;
 use std::cmp::Ordering;
@@ -71,10 +71,14 @@ impl World {
     pub fn point_is_free(&self, x: DVec2) -> bool {
         x.is_finite()
             && self.workspace.contains(x)
-            && self.obstacles.iter().zip(&self.boxes).all(|(o, b)| match o {
-                Obstacle::Planar(poly) if b.contains(x) => poly.locate(x) != Location::Inside,
-                _ => true,
-            })
+            && self
+                .obstacles
+                .iter()
+                .zip(&self.boxes)
+                .all(|(o, b)| match o {
+                    Obstacle::Planar(poly) if b.contains(x) => poly.locate(x) != Location::Inside,
+                    _ => true,
+                })
     }
 
     /// The obstacle (by index) that holds `x` strictly inside, if any.
@@ -92,21 +96,23 @@ impl World {
     ///
     /// True iff the closed segment pq stays in the workspace, crosses no segment obstacle, never
     /// enters the open interior of a polygon, and never passes between obstacles that touch
-    /// (including the workspace wall). Grazing a vertex and sliding along an edge are allowed.
-    /// Every decision is exact.
+    /// (including the workspace wall). Grazing a vertex and sliding along an edge are allowed,
+    /// as long as the robot could be pushed off the edge to one consistent side all along the
+    /// slide. Every decision is exact.
     pub fn reach(&self, p: DVec2, q: DVec2) -> bool {
-        self.leg(p, q, true, Only::All)
-    }
-
-    /// Like [`World::reach`], but without the direction checks at `p` and `q` themselves, for
-    /// callers (the visibility graph) that check those directions against a known free wedge.
-    pub fn reach_interior(&self, p: DVec2, q: DVec2) -> bool {
-        self.leg(p, q, false, Only::All)
+        self.leg_with_ends(p, q, Only::All)
     }
 
     /// Whether obstacle `i` on its own (with the workspace wall) blocks the segment pq.
     pub fn blocks(&self, i: usize, p: DVec2, q: DVec2) -> bool {
-        !self.leg(p, q, true, Only::One(i))
+        !self.leg_with_ends(p, q, Only::One(i))
+    }
+
+    /// The contact structure of the leg pq for callers that check the directions at `p` and
+    /// `q` themselves (the visibility graph, [`World::path_defect`]); `None` when the leg is
+    /// blocked between its ends.
+    pub fn leg_profile(&self, p: DVec2, q: DVec2) -> Option<LegProfile> {
+        self.profile(p, q, Only::All).map(|(pr, _)| pr)
     }
 
     /// The free wedges around `x`, from every obstacle touching it and the workspace wall.
@@ -123,32 +129,63 @@ impl World {
     }
 
     /// The first defect of a polyline path, or `None` when the robot can follow it: every
-    /// vertex is free, every leg passes [`World::reach`], and at every interior vertex the path
-    /// stays within one free wedge.
+    /// vertex is free, every leg is clear between its ends, and along every run of contact with
+    /// obstacles (sliding along walls and edges, through the path's own vertices) the path can
+    /// be pushed off to one consistent side into free space.
     pub fn path_defect(&self, path: &[DVec2]) -> Option<Defect> {
         if let Some(i) = path.iter().position(|&x| !self.point_is_free(x)) {
             return Some(Defect::Vertex(i));
         }
-        for i in 0..path.len().saturating_sub(1) {
-            if !self.reach(path[i], path[i + 1]) {
-                return Some(Defect::Leg(i));
+        let n = path.len();
+        let mut profiles = Vec::with_capacity(n.saturating_sub(1));
+        for i in 0..n.saturating_sub(1) {
+            match self.leg_profile(path[i], path[i + 1]) {
+                Some(pr) => profiles.push(pr),
+                None => return Some(Defect::Leg(i)),
             }
         }
-        for i in 1..path.len().saturating_sub(1) {
-            if !self.turn_is_free(path[i - 1], path[i], path[i + 1]) {
-                return Some(Defect::Turn(i));
+        // The side mask of the contact run that reaches vertex i, if the leg into it slides.
+        let mut run: Option<u8> = None;
+        for i in 0..n {
+            let from = (i > 0 && path[i - 1] != path[i]).then(|| Dir::Toward(path[i - 1]));
+            let to = (i + 1 < n && path[i + 1] != path[i]).then(|| Dir::Toward(path[i + 1]));
+            let here = self.junction(path[i]).sides(from, to) & run.unwrap_or(BOTH);
+            if here == 0 {
+                return Some(if i == 0 {
+                    Defect::Leg(0)
+                } else if i + 1 == n {
+                    Defect::Leg(i - 1)
+                } else {
+                    Defect::Turn(i)
+                });
+            }
+            run = None;
+            if let Some(pr) = profiles.get(i) {
+                if let Some(head) = pr.head {
+                    let carried = here & head;
+                    if carried == 0 {
+                        return Some(Defect::Leg(i));
+                    }
+                    if pr.through {
+                        run = Some(carried);
+                        continue;
+                    }
+                }
+                run = pr.tail;
             }
         }
         None
     }
 
-    /// Whether a path arriving at `x` from `a` may leave toward `b`.
+    /// Whether a path arriving at `x` from `a` may leave toward `b` (ignoring what the legs do
+    /// away from `x`).
     pub fn turn_is_free(&self, a: DVec2, x: DVec2, b: DVec2) -> bool {
         if a == x || b == x {
             return true;
         }
-        let j = self.junction(x);
-        j.is_open() || j.admits_pair(Dir::Toward(a), Dir::Toward(b))
+        self.junction(x)
+            .sides(Some(Dir::Toward(a)), Some(Dir::Toward(b)))
+            != 0
     }
 
     /// Records the contacts of obstacle `i` at `x`; returns true when `x` is strictly inside it.
@@ -200,19 +237,18 @@ impl World {
         }
     }
 
-    fn leg(&self, p: DVec2, q: DVec2, check_ends: bool, only: Only) -> bool {
+    /// The exact scan of pq against the obstacles: `None` when pq crosses a segment, enters a
+    /// polygon's interior between contacts, or lies in one; otherwise the contacts.
+    fn scan(&self, p: DVec2, q: DVec2, only: Only) -> Option<Contacts> {
         if !p.is_finite() || !q.is_finite() {
-            return false;
+            return None;
         }
         if !self.workspace.contains(p) || !self.workspace.contains(q) {
-            return false;
-        }
-        if p == q {
-            return self.point_is_free(p);
+            return None;
         }
         let seg_box = Aabb::of_segment(p, q);
-        // (touch point, obstacle) pairs; empty in the common case, so no allocation.
-        let mut touches: Vec<(DVec2, usize)> = Vec::new();
+        // Empty in the common case, so no allocation.
+        let mut c = Contacts::default();
         let range = match only {
             Only::All => 0..self.obstacles.len(),
             Only::One(i) => i..i + 1,
@@ -222,73 +258,187 @@ impl World {
                 continue;
             }
             let o = &self.obstacles[i];
-            let before = touches.len();
+            let before = c.touches.len();
             for (a, b) in o.edges() {
                 match segments_meet(p, q, a, b) {
                     SegmentsMeet::Apart => {}
-                    SegmentsMeet::Cross => return false,
+                    SegmentsMeet::Cross => return None,
                     SegmentsMeet::Touch => {
-                        for x in [a, b] {
-                            if orient(p, q, x) == Ordering::Equal && on_segment(p, q, x) {
-                                touches.push((x, i));
-                            }
+                        let oa = orient(p, q, a) == Ordering::Equal;
+                        let ob = orient(p, q, b) == Ordering::Equal;
+                        if oa && on_segment(p, q, a) {
+                            c.touches.push((a, i));
+                        }
+                        if ob && on_segment(p, q, b) {
+                            c.touches.push((b, i));
                         }
                         for x in [p, q] {
                             if on_segment(a, b, x) {
-                                touches.push((x, i));
+                                c.touches.push((x, i));
                             }
+                        }
+                        if oa && ob {
+                            c.collinear.push((a, b));
                         }
                     }
                 }
             }
             // A polygon the segment never touches holds it wholly inside or wholly outside.
-            if touches.len() == before
+            if c.touches.len() == before
                 && let Obstacle::Planar(poly) = o
                 && self.boxes[i].contains(p)
                 && poly.locate(p) == Location::Inside
             {
-                return false;
+                return None;
             }
         }
-        if touches.is_empty() {
-            return true;
+        Some(c)
+    }
+
+    /// The leg's contact runs, and whether it touches any obstacle at all; `None` when
+    /// blocked between its ends.
+    fn profile(&self, p: DVec2, q: DVec2, only: Only) -> Option<(LegProfile, bool)> {
+        let c = self.scan(p, q, only)?;
+        if p == q {
+            return self.point_is_free(p).then_some((LegProfile::FREE, false));
         }
-        touches.sort_by(|a, b| {
-            (a.0.x.total_cmp(&b.0.x))
-                .then(a.0.y.total_cmp(&b.0.y))
-                .then(a.1.cmp(&b.1))
-        });
+        if c.touches.is_empty() {
+            return Some((LegProfile::FREE, false));
+        }
+        let mut touches = c.touches;
+        // Exact order along pq: collinear points are ordered by x, or by y on a vertical leg.
+        let along = |a: &DVec2, b: &DVec2| -> Ordering {
+            let o = if p.x != q.x {
+                a.x.total_cmp(&b.x)
+            } else {
+                a.y.total_cmp(&b.y)
+            };
+            if (p.x != q.x && p.x > q.x) || (p.x == q.x && p.y > q.y) {
+                o.reverse()
+            } else {
+                o
+            }
+        };
+        touches.sort_by(|a, b| along(&a.0, &b.0).then(a.1.cmp(&b.1)));
         touches.dedup();
+        // Stations along the leg: p, every distinct interior touch point, q; with side masks.
+        let mut stations: Vec<(DVec2, u8)> = vec![(p, BOTH)];
         let mut contacts = Vec::new();
         let mut k = 0;
         while k < touches.len() {
             let x = touches[k].0;
-            let mut end = k;
             contacts.clear();
-            while end < touches.len() && touches[end].0 == x {
-                self.contacts_at(touches[end].1, x, &mut contacts);
-                end += 1;
+            while k < touches.len() && touches[k].0 == x {
+                self.contacts_at(touches[k].1, x, &mut contacts);
+                k += 1;
             }
-            k = end;
-            let at_p = x == p;
-            let at_q = x == q;
-            if (at_p || at_q) && !check_ends {
+            if x == p || x == q {
                 continue;
             }
             self.workspace_contacts(x, &mut contacts);
-            let j = Junction::new(x, &contacts, false);
-            let ok = if at_p {
-                j.admits(Dir::Toward(q))
-            } else if at_q {
-                j.admits(Dir::Toward(p))
+            let mask = Junction::new(x, &contacts, false)
+                .sides(Some(Dir::Toward(p)), Some(Dir::Toward(q)));
+            if mask == 0 {
+                return None;
+            }
+            stations.push((x, mask));
+        }
+        stations.push((q, BOTH));
+        let slides = |a: DVec2, b: DVec2| {
+            c.collinear
+                .iter()
+                .any(|&(e0, e1)| collinear_between(e0, e1, a) && collinear_between(e0, e1, b))
+        };
+        // Runs: maximal chains of stations joined by sliding intervals, with their masks.
+        let last = stations.len() - 1;
+        let mut runs: Vec<(usize, usize, u8)> = Vec::new();
+        let (mut first, mut mask) = (0, stations[0].1);
+        for w in 1..=last {
+            if slides(stations[w - 1].0, stations[w].0) {
+                mask &= stations[w].1;
             } else {
-                j.admits_pair(Dir::Toward(p), Dir::Toward(q))
-            };
-            if !ok {
-                return false;
+                runs.push((first, w - 1, mask));
+                (first, mask) = (w, stations[w].1);
             }
         }
-        true
+        runs.push((first, last, mask));
+        if runs.iter().any(|r| r.2 == 0) {
+            return None;
+        }
+        let (h, t) = (runs[0], runs[runs.len() - 1]);
+        let head = (h.1 > 0).then_some(h.2);
+        let profile = LegProfile {
+            head,
+            tail: (t.0 < last).then_some(t.2),
+            through: runs.len() == 1 && head.is_some(),
+        };
+        Some((profile, true))
+    }
+
+    /// A leg with the direction checks at its own ends, as a standalone `reach` needs.
+    fn leg_with_ends(&self, p: DVec2, q: DVec2, only: Only) -> bool {
+        let Some((profile, touched)) = self.profile(p, q, only) else {
+            return false;
+        };
+        // Untouched ends lie on no obstacle; on the workspace wall every direction toward a
+        // point of the workspace is free, so nothing is left to check.
+        if !touched || p == q {
+            return true;
+        }
+        let end = |x: DVec2, from: Option<Dir>, to: Option<Dir>| -> u8 {
+            let mut contacts = Vec::new();
+            for (i, b) in self.boxes.iter().enumerate() {
+                if !matches!(only, Only::One(j) if j != i) && b.contains(x) {
+                    self.contacts_at(i, x, &mut contacts);
+                }
+            }
+            self.workspace_contacts(x, &mut contacts);
+            Junction::new(x, &contacts, false).sides(from, to)
+        };
+        let at_p = end(p, None, Some(Dir::Toward(q)));
+        let at_q = end(q, Some(Dir::Toward(p)), None);
+        at_p != 0 && at_q != 0 && profile.admits(at_p, at_q)
+    }
+}
+
+/// Touch points and collinear edges found by one leg scan.
+#[derive(Default)]
+struct Contacts {
+    touches: Vec<(DVec2, usize)>,
+    collinear: Vec<(DVec2, DVec2)>,
+}
+
+/// How a clear leg touches obstacles, for checking it against the path around it.
+///
+/// A *run* is a stretch of the leg that slides along obstacle edges; its mask says to which
+/// sides ([`LEFT`], [`RIGHT`] of the direction of travel) the robot could be pushed off all
+/// along it. Runs inside the leg have already been checked; the ones touching the ends are
+/// returned, because the path before and after must agree with them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LegProfile {
+    /// The mask of the run that starts at p, if the leg slides away from p.
+    pub head: Option<u8>,
+    /// The mask of the run that ends at q, if the leg slides into q.
+    pub tail: Option<u8>,
+    /// One run spans the whole leg (then `head == tail`).
+    pub through: bool,
+}
+
+impl LegProfile {
+    /// A leg that slides nowhere at its ends.
+    pub const FREE: LegProfile = LegProfile {
+        head: None,
+        tail: None,
+        through: false,
+    };
+
+    /// Whether the leg fits the sides available where it starts (`at_p`) and ends (`at_q`):
+    /// each run touching an end must share a side with it.
+    pub fn admits(&self, at_p: u8, at_q: u8) -> bool {
+        match (self.head, self.tail) {
+            (Some(h), _) if self.through => h & at_p & at_q != 0,
+            (h, t) => h.is_none_or(|h| h & at_p != 0) && t.is_none_or(|t| t & at_q != 0),
+        }
     }
 }
 
@@ -331,7 +481,10 @@ mod tests {
 
     #[test]
     fn reach_sliding_along_a_wall_and_an_edge() {
-        let w = world(vec![seg((5., 2.), (5., 8.)), poly(&[(1., 1.), (3., 1.), (3., 3.), (1., 3.)])]);
+        let w = world(vec![
+            seg((5., 2.), (5., 8.)),
+            poly(&[(1., 1.), (3., 1.), (3., 3.), (1., 3.)]),
+        ]);
         assert!(both_ways(&w, v(5., 0.), v(5., 9.)));
         assert!(both_ways(&w, v(0., 1.), v(4., 1.)));
         assert!(both_ways(&w, v(3., 0.), v(3., 4.)));
@@ -444,5 +597,28 @@ mod tests {
         assert_eq!(w.path_defect(&bad), Some(Defect::Turn(1)));
         let good = [v(6., 4.), v(5., 5.), v(6., 7.)];
         assert_eq!(w.path_defect(&good), None);
+    }
+
+    #[test]
+    fn sliding_along_a_wall_cannot_switch_sides() {
+        // Found by proptest: B ends on A's interior at (9, 6), A meets the right wall at
+        // (10, 5), B starts in the corner (0, 0); the region holding (8, 0) is sealed. The
+        // path slid along A on its lower side and left at (10, 5) on its upper side.
+        let w = World::new(
+            Workspace::new(v(0., 0.), v(10., 10.)).unwrap(),
+            vec![seg((10., 5.), (7., 8.)), seg((0., 0.), (9., 6.))],
+        );
+        let sneaky = [v(8., 0.), v(9., 6.), v(10., 5.), v(7.5, 8.)];
+        assert!(w.path_defect(&sneaky).is_some());
+        // Each leg alone is fine: the defect lies in how they join.
+        assert!(sneaky.windows(2).all(|l| w.reach(l[0], l[1])));
+        // One leg sliding from a T-stem on one side to a T-stem on the other is blocked.
+        let t = world(vec![
+            seg((2., 5.), (8., 5.)),
+            seg((4., 5.), (4., 8.)),
+            seg((6., 5.), (6., 2.)),
+        ]);
+        assert!(!both_ways(&t, v(1., 5.), v(9., 5.)));
+        assert!(both_ways(&t, v(1., 5.), v(5., 5.)));
     }
 }

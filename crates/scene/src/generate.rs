@@ -38,7 +38,10 @@ pub enum GenError {
 impl fmt::Display for GenError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            GenError::TooFewVertices { obstacles, vertices } => write!(
+            GenError::TooFewVertices {
+                obstacles,
+                vertices,
+            } => write!(
                 f,
                 "vertices: {vertices} vertices cannot make {obstacles} obstacles (at least 2 each)"
             ),
@@ -108,7 +111,10 @@ pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
 
     let margin = size * 0.05;
     let start = [round(margin), round(rng.random_range(0.1..0.9) * size)];
-    let goal = [round(size - margin), round(rng.random_range(0.1..0.9) * size)];
+    let goal = [
+        round(size - margin),
+        round(rng.random_range(0.1..0.9) * size),
+    ];
     let reserved = [(start, margin * 0.6), (goal, margin * 0.6)];
 
     // Radius scale: the discs together cover about a third of the workspace.
@@ -127,10 +133,9 @@ pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
                     break;
                 }
                 let c = [rng.random_range(lo..hi), rng.random_range(lo..hi)];
-                let clear = discs
-                    .iter()
-                    .chain(reserved.iter())
-                    .all(|(d, dr)| ((c[0] - d[0]).powi(2) + (c[1] - d[1]).powi(2)).sqrt() > r + dr + gap);
+                let clear = discs.iter().chain(reserved.iter()).all(|(d, dr)| {
+                    ((c[0] - d[0]).powi(2) + (c[1] - d[1]).powi(2)).sqrt() > r + dr + gap
+                });
                 if !clear {
                     continue;
                 }
@@ -178,7 +183,11 @@ fn shape(rng: &mut ChaCha8Rng, k: usize, c: [f64; 2], r: f64) -> ObstacleSpec {
         .iter()
         .enumerate()
         .map(|(i, &t)| {
-            let rad = if convex { r } else { r * rng.random_range(0.35..1.0) };
+            let rad = if convex {
+                r
+            } else {
+                r * rng.random_range(0.35..1.0)
+            };
             at(offset + t + min_gap * i as f64, rad)
         })
         .collect();
@@ -207,7 +216,10 @@ mod tests {
             for seed in 0..5 {
                 let s = generate(&params(n, v, seed)).unwrap();
                 assert_eq!(s.obstacles.len(), n);
-                assert_eq!(s.obstacles.iter().map(|o| o.vertices.len()).sum::<usize>(), v);
+                assert_eq!(
+                    s.obstacles.iter().map(|o| o.vertices.len()).sum::<usize>(),
+                    v
+                );
                 s.validate().unwrap();
             }
         }

@@ -30,6 +30,8 @@
 
 mod generate;
 mod model;
+#[cfg(feature = "proptest")]
+pub mod strategy;
 
 pub use generate::{GenError, GenParams, generate};
 pub use model::{Kind, ObstacleSpec, Problem, Scenario, ScenarioError, WorkspaceSpec};

@@ -236,13 +236,19 @@ mod tests {
     #[test]
     fn unknown_field_names_its_path() {
         let e = err(&BASE.replace(r#""kind": "polygon""#, r#""kind": "polygon", "colour": 1"#));
-        assert!(e.starts_with("obstacles[0].colour: unknown field `colour`"), "{e}");
+        assert!(
+            e.starts_with("obstacles[0].colour: unknown field `colour`"),
+            "{e}"
+        );
     }
 
     #[test]
     fn wrong_kind_names_its_path() {
         let e = err(&BASE.replace("polygon", "circle"));
-        assert!(e.starts_with("obstacles[0].kind: unknown variant `circle`"), "{e}");
+        assert!(
+            e.starts_with("obstacles[0].kind: unknown variant `circle`"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -258,7 +264,10 @@ mod tests {
 
     #[test]
     fn start_inside_an_obstacle_names_it() {
-        assert_eq!(err(&BASE.replace("[1, 5]", "[5, 5]")), "start: inside obstacles[0]");
+        assert_eq!(
+            err(&BASE.replace("[1, 5]", "[5, 5]")),
+            "start: inside obstacles[0]"
+        );
     }
 
     #[test]
@@ -268,12 +277,18 @@ mod tests {
 
     #[test]
     fn goal_outside_the_workspace() {
-        assert_eq!(err(&BASE.replace("[9, 5]", "[19, 5]")), "goal: outside the workspace");
+        assert_eq!(
+            err(&BASE.replace("[9, 5]", "[19, 5]")),
+            "goal: outside the workspace"
+        );
     }
 
     #[test]
     fn self_intersecting_polygon_names_index_and_edges() {
-        let e = err(&BASE.replace("[[4, 4], [6, 4], [6, 6], [4, 6]]", "[[4, 4], [6, 6], [6, 4], [4, 6]]"));
+        let e = err(&BASE.replace(
+            "[[4, 4], [6, 4], [6, 6], [4, 6]]",
+            "[[4, 4], [6, 6], [6, 4], [4, 6]]",
+        ));
         assert_eq!(e, "obstacles[0]: polygon edges 0 and 2 cross");
     }
 
@@ -285,7 +300,10 @@ mod tests {
         );
         assert_eq!(err(&s), "obstacles[0]: segment has zero length");
         let s = BASE.replace(r#""kind": "polygon""#, r#""kind": "segment""#);
-        assert_eq!(err(&s), "obstacles[0]: a segment has exactly 2 vertices, got 4");
+        assert_eq!(
+            err(&s),
+            "obstacles[0]: a segment has exactly 2 vertices, got 4"
+        );
     }
 
     #[test]

@@ -164,7 +164,11 @@ fn walk(poly: &Polygon, from: From, to: usize, p: DVec2, q: DVec2, sign: f64) ->
     let f = run(fwd_first, 1);
     let b = run(bwd_first, n - 1);
     let (sf, sb) = (score(&f), score(&b));
-    let pick = if sf.0 < sb.0 || (sf.0 == sb.0 && sf.1 <= sb.1) { f } else { b };
+    let pick = if sf.0 < sb.0 || (sf.0 == sb.0 && sf.1 <= sb.1) {
+        f
+    } else {
+        b
+    };
     pick.into_iter().map(|i| vs[i]).collect()
 }
 
@@ -179,7 +183,9 @@ impl Ctx<'_> {
         let mut best: Option<Vec<DVec2>> = None;
         for cand in [path1, path2] {
             if let Some(ok) = self.repair(cand, depth)
-                && best.as_ref().is_none_or(|b| path_length(&ok) < path_length(b))
+                && best
+                    .as_ref()
+                    .is_none_or(|b| path_length(&ok) < path_length(b))
             {
                 best = Some(ok);
             }
@@ -198,9 +204,7 @@ impl Ctx<'_> {
         let seg_box = ppide_geometry::Aabb::of_segment(p, q);
         let mut cut: Vec<(f64, usize, DVec2, usize)> = (0..w.obstacles().len())
             .filter(|&i| w.aabb(i).overlaps(&seg_box) && w.blocks(i, p, q))
-            .filter_map(|i| {
-                first_contact(&w.obstacles()[i], p, q).map(|(t, h, e)| (t, i, h, e))
-            })
+            .filter_map(|i| first_contact(&w.obstacles()[i], p, q).map(|(t, h, e)| (t, i, h, e)))
             .collect();
         cut.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
 

@@ -94,6 +94,17 @@ fn leaves(n: &Node, junctions: &[Junction], other: DVec2) -> bool {
     }
 }
 
+/// The sides a leg may be pushed off to at node `n`, leaving toward (or arriving from) `other`.
+fn sides(n: &Node, junctions: &[Junction], other: DVec2, leaving: bool) -> u8 {
+    let j = &junctions[n.junction];
+    let d = Dir::Toward(other);
+    match n.arc {
+        Some(a) => j.arc_sides(a, d, leaving),
+        None if leaving => j.sides(None, Some(d)),
+        None => j.sides(Some(d), None),
+    }
+}
+
 /// The shortest collision-free path from `start` to `goal`, or `None` when there is none.
 /// Both points must already be free (see [`World::point_is_free`]).
 pub fn shortest_path(world: &World, start: DVec2, goal: DVec2) -> Option<Vec<DVec2>> {
@@ -142,7 +153,13 @@ pub fn shortest_path(world: &World, start: DVec2, goal: DVec2) -> Option<Vec<DVe
             if !leaves(&nodes[u], &junctions, pv) || !leaves(&nodes[v], &junctions, pu) {
                 continue;
             }
-            if !world.reach_interior(pu, pv) {
+            let Some(profile) = world.leg_profile(pu, pv) else {
+                continue;
+            };
+            if !profile.admits(
+                sides(&nodes[u], &junctions, pv, true),
+                sides(&nodes[v], &junctions, pu, false),
+            ) {
                 continue;
             }
             g[v] = cand;

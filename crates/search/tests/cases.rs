@@ -33,7 +33,13 @@ fn check_all(w: &World, p: DVec2, q: DVec2) -> Plan {
         let plan = planner.plan(w, p, q).expect(planner.name());
         assert_eq!(plan.path.first(), Some(&p), "{}", planner.name());
         assert_eq!(plan.path.last(), Some(&q), "{}", planner.name());
-        assert_eq!(w.path_defect(&plan.path), None, "{}: {:?}", planner.name(), plan.path);
+        assert_eq!(
+            w.path_defect(&plan.path),
+            None,
+            "{}: {:?}",
+            planner.name(),
+            plan.path
+        );
         assert!(
             plan.length() >= best.length() - 1e-9,
             "{} shorter than the optimum",
@@ -132,7 +138,12 @@ fn collinear_edges_are_slid_along() {
 
 #[test]
 fn polygon_diagonal_is_not_a_shortcut() {
-    let w = world(vec![poly(&[(40., 40.), (60., 40.), (60., 60.), (40., 60.)])]);
+    let w = world(vec![poly(&[
+        (40., 40.),
+        (60., 40.),
+        (60., 60.),
+        (40., 60.),
+    ])]);
     let (p, q) = (v(40., 40.), v(60., 60.));
     let best = check_all(&w, p, q);
     close(best.length(), 40.0);
@@ -151,7 +162,12 @@ fn overlapping_obstacles_form_one_block() {
 
 #[test]
 fn start_on_an_obstacle_boundary() {
-    let w = world(vec![poly(&[(40., 40.), (60., 40.), (60., 60.), (40., 60.)])]);
+    let w = world(vec![poly(&[
+        (40., 40.),
+        (60., 40.),
+        (60., 60.),
+        (40., 60.),
+    ])]);
     let (p, q) = (v(40., 50.), v(90., 50.));
     let best = check_all(&w, p, q);
     // Up the edge it stands on, along the top, then straight to the goal.
@@ -179,7 +195,12 @@ fn goal_enclosed_by_obstacles_has_no_path() {
 
 #[test]
 fn goal_inside_an_obstacle_is_a_typed_error() {
-    let w = world(vec![poly(&[(40., 40.), (60., 40.), (60., 60.), (40., 60.)])]);
+    let w = world(vec![poly(&[
+        (40., 40.),
+        (60., 40.),
+        (60., 60.),
+        (40., 60.),
+    ])]);
     assert_eq!(
         Visgraph.plan(&w, v(10., 10.), v(50., 50.)),
         Err(PlanError::BlockedEndpoint { which: "goal" })

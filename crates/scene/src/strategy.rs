@@ -1,0 +1,99 @@
+//! proptest strategies for random worlds (feature `proptest`).
+//!
+//! [`grid_world`] puts every coordinate on a small integer grid, so touching obstacles, shared
+//! vertices, collinear edges and vertex grazes are common: the cases exact predicates exist for.
+//! [`continuous_world`] uses arbitrary real coordinates, where such coincidences have
+//! probability zero, for comparison with sampling oracles.
+
+use ppide_geometry::{DVec2, Obstacle, Polygon, Segment, Workspace, World};
+use proptest::prelude::*;
+
+/// Side of the square workspace of the generated worlds.
+pub const SIDE: f64 = 10.0;
+
+fn build(raw: Vec<Vec<(f64, f64)>>) -> World {
+    let obstacles = raw
+        .into_iter()
+        .filter_map(|pts| {
+            let pts: Vec<DVec2> = pts.into_iter().map(|(x, y)| DVec2::new(x, y)).collect();
+            if pts.len() == 2 {
+                Segment::new(pts[0], pts[1]).ok().map(Obstacle::Linear)
+            } else {
+                Polygon::new(pts).ok().map(Obstacle::Planar)
+            }
+        })
+        .collect();
+    World::new(
+        Workspace::new(DVec2::ZERO, DVec2::splat(SIDE)).expect("valid workspace"),
+        obstacles,
+    )
+}
+
+/// One to `max_obstacles` segments and 3-5-gons with integer coordinates in [0, 10]
+/// (invalid polygons are dropped, so a world may have fewer).
+pub fn grid_world(max_obstacles: usize) -> impl Strategy<Value = World> {
+    let coord = (0i32..=10).prop_map(f64::from);
+    let pt = (coord.clone(), coord);
+    proptest::collection::vec(
+        proptest::collection::vec(pt, 2..=5),
+        1..=max_obstacles.max(1),
+    )
+    .prop_map(build)
+}
+
+/// A point on the half-integer grid of [0, 10]: on vertices, edges and in between.
+pub fn grid_point() -> impl Strategy<Value = DVec2> {
+    ((0i32..=20), (0i32..=20)).prop_map(|(x, y)| DVec2::new(f64::from(x) / 2.0, f64::from(y) / 2.0))
+}
+
+/// Up to `max_obstacles` segments and star-shaped polygons with real coordinates.
+pub fn continuous_world(max_obstacles: usize) -> impl Strategy<Value = World> {
+    let shape = (
+        0.5f64..9.5,
+        0.5f64..9.5,
+        0.3f64..2.5,
+        2usize..=6,
+        proptest::collection::vec((0.0f64..1.0, 0.3f64..1.0), 6),
+    )
+        .prop_map(|(cx, cy, r, k, draws)| {
+            let mut ang: Vec<f64> = draws[..k]
+                .iter()
+                .map(|d| d.0 * std::f64::consts::TAU)
+                .collect();
+            ang.sort_by(f64::total_cmp);
+            ang.iter()
+                .zip(&draws)
+                .map(|(a, d)| (cx + r * d.1 * a.cos(), cy + r * d.1 * a.sin()))
+                .collect::<Vec<_>>()
+        });
+    proptest::collection::vec(shape, 0..=max_obstacles).prop_map(build)
+}
+
+/// A point anywhere in the workspace.
+pub fn continuous_point() -> impl Strategy<Value = DVec2> {
+    (0.0f64..=SIDE, 0.0f64..=SIDE).prop_map(|(x, y)| DVec2::new(x, y))
+}
+
+/// The number of proptest cases: `PROPTEST_CASES` if set (as `cargo xtask proptest` does),
+/// else `default`.
+pub fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+/// A proptest configuration with [`cases`] cases whose failing seeds are kept in a
+/// `*.proptest-regressions` file beside the test source, to be committed.
+pub fn config(default_cases: u32) -> ProptestConfig {
+    let cases = cases(default_cases);
+    ProptestConfig {
+        cases,
+        // Random endpoints land inside obstacles often; allow for that in large runs.
+        max_global_rejects: cases.saturating_mul(4).max(1024),
+        failure_persistence: Some(Box::new(
+            proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions"),
+        )),
+        ..ProptestConfig::default()
+    }
+}

@@ -1,0 +1,75 @@
+//! Property tests of the planners. `cargo test` runs a modest number of cases;
+//! `cargo xtask proptest` runs many more (it sets PROPTEST_CASES).
+
+use ppide_geometry::{DVec2, World};
+use ppide_scene::strategy::{config, continuous_point, continuous_world, grid_point, grid_world};
+use ppide_search::{PaperSearch, PlanError, Planner, Visgraph};
+use proptest::prelude::*;
+
+/// Slack for comparing path lengths summed in floating point (lengths are at most ~100).
+const LENGTH_SLACK: f64 = 1e-9;
+
+fn check_planners(w: &World, p: DVec2, q: DVec2) -> Result<(), TestCaseError> {
+    let best = Visgraph.plan(w, p, q);
+    for planner in [
+        &Visgraph as &dyn Planner,
+        &PaperSearch { smooth: false },
+        &PaperSearch { smooth: true },
+    ] {
+        let got = planner.plan(w, p, q);
+        prop_assert_eq!(
+            &got,
+            &planner.plan(w, p, q),
+            "{} is not deterministic",
+            planner.name()
+        );
+        match (&best, got) {
+            (Err(PlanError::NoPath), Err(PlanError::NoPath)) => {}
+            (Ok(best), Ok(plan)) => {
+                prop_assert_eq!(plan.path.first(), Some(&p));
+                prop_assert_eq!(plan.path.last(), Some(&q));
+                prop_assert_eq!(
+                    w.path_defect(&plan.path),
+                    None,
+                    "{}: {:?}",
+                    planner.name(),
+                    plan.path
+                );
+                prop_assert!(
+                    plan.length() + LENGTH_SLACK >= best.length(),
+                    "{} beats the optimum",
+                    planner.name()
+                );
+                prop_assert!(best.length() + LENGTH_SLACK >= p.distance(q));
+            }
+            (b, g) => prop_assert!(
+                false,
+                "{}: optimum says {:?}, planner says {:?}",
+                planner.name(),
+                b.is_ok(),
+                g.is_ok()
+            ),
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(64))]
+
+    #[test]
+    fn planners_are_valid_and_never_beat_the_optimum_on_grid_worlds(
+        w in grid_world(6), p in grid_point(), q in grid_point()
+    ) {
+        prop_assume!(w.point_is_free(p) && w.point_is_free(q));
+        check_planners(&w, p, q)?;
+    }
+
+    #[test]
+    fn planners_are_valid_and_never_beat_the_optimum_on_continuous_worlds(
+        w in continuous_world(8), p in continuous_point(), q in continuous_point()
+    ) {
+        prop_assume!(w.point_is_free(p) && w.point_is_free(q));
+        check_planners(&w, p, q)?;
+    }
+}
