@@ -1,1 +1,124 @@
-fn main() {}
+//! Repository chores, run as `cargo xtask <task>` (an alias in .cargo/config.toml).
+//!
+//! - `cargo xtask proptest [--cases N]`: the property tests of reach and the planners with many
+//!   cases (default 20000), in release mode.
+//! - `cargo xtask static-stats [--sims N] [--seed S]`: the paper's search against the exact
+//!   optimum on random static scenes of 10/50 and 50/250: mean R, how often the paper's
+//!   algorithm needed repairs or fell back. Run it with `--release` semantics (it builds itself
+//!   in the dev profile; the figures are lengths, not times).
+
+use std::process::{Command, ExitCode};
+
+fn usage() -> ExitCode {
+    eprintln!("usage: cargo xtask proptest [--cases N] | static-stats [--sims N] [--seed S]");
+    ExitCode::from(2)
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("proptest") => proptest(&args[1..]),
+        Some("static-stats") => static_stats(&args[1..]),
+        _ => usage(),
+    }
+}
+
+fn proptest(args: &[String]) -> ExitCode {
+    let mut cases = String::from("20000");
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match (a.as_str(), it.next()) {
+            ("--cases", Some(n)) if n.parse::<u32>().is_ok() => cases = n.clone(),
+            _ => return usage(),
+        }
+    }
+    eprintln!("xtask: property tests with PROPTEST_CASES={cases}");
+    let status = Command::new(env!("CARGO"))
+        .args([
+            "test",
+            "--release",
+            "-p",
+            "ppide-geometry",
+            "-p",
+            "ppide-search",
+            "--test",
+            "props",
+        ])
+        .env("PROPTEST_CASES", &cases)
+        .status();
+    match status {
+        Ok(s) if s.success() => ExitCode::SUCCESS,
+        Ok(_) => ExitCode::FAILURE,
+        Err(e) => {
+            eprintln!("xtask: cannot run cargo: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn static_stats(args: &[String]) -> ExitCode {
+    use ppide_scene::{GenParams, generate};
+    use ppide_search::{PaperSearch, Planner, Visgraph};
+    let (mut sims, mut seed) = (500u64, 1u64);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match (a.as_str(), it.next().and_then(|n| n.parse::<u64>().ok())) {
+            ("--sims", Some(n)) => sims = n,
+            ("--seed", Some(n)) => seed = n,
+            _ => return usage(),
+        }
+    }
+    println!("| scene | planner | mean R | worst R / R* | runs repaired | fallbacks |");
+    println!("|---|---|---|---|---|---|");
+    for (n, v) in [(10, 50), (50, 250)] {
+        let problems: Vec<_> = (seed..seed + sims)
+            .map(|s| {
+                generate(&GenParams {
+                    obstacles: n,
+                    vertices: v,
+                    seed: s,
+                    size: 100.0,
+                })
+                .expect("generator parameters are valid")
+                .validate()
+                .expect("generated scenes validate")
+            })
+            .collect();
+        let best: Vec<f64> = problems
+            .iter()
+            .map(|p| {
+                Visgraph
+                    .plan(&p.world, p.start, p.goal)
+                    .map_or(f64::NAN, |pl| pl.length())
+            })
+            .collect();
+        let planners: [Box<dyn Planner>; 3] = [
+            Box::new(PaperSearch { smooth: false }),
+            Box::new(PaperSearch { smooth: true }),
+            Box::new(Visgraph),
+        ];
+        for planner in &planners {
+            let (mut r_sum, mut worst, mut repaired, mut fallbacks, mut ok) =
+                (0.0, 1.0f64, 0, 0, 0);
+            for (p, b) in problems.iter().zip(&best) {
+                let Ok(plan) = planner.plan(&p.world, p.start, p.goal) else {
+                    continue;
+                };
+                ok += 1;
+                r_sum += plan.length() / p.start.distance(p.goal);
+                worst = worst.max(plan.length() / b);
+                repaired += usize::from(plan.repairs > 0);
+                fallbacks += usize::from(plan.fallback);
+            }
+            println!(
+                "| {n} obstacles / {v} vertices | {} | {:.4} | {:.4} | {}/{ok} | {}/{ok} |",
+                planner.name(),
+                r_sum / ok as f64,
+                worst,
+                repaired,
+                fallbacks
+            );
+        }
+    }
+    ExitCode::SUCCESS
+}

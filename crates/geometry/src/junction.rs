@@ -9,6 +9,7 @@
 
 use crate::predicates::orient;
 use glam::DVec2;
+use smallvec::SmallVec;
 use std::cmp::Ordering;
 
 /// A direction seen from a junction's centre `x`, represented so that comparisons stay exact.
@@ -122,8 +123,8 @@ pub enum Contact {
 #[derive(Debug, Clone)]
 pub struct Junction {
     at: DVec2,
-    rays: Vec<Dir>,
-    occupied: Vec<bool>,
+    rays: SmallVec<[Dir; 8]>,
+    occupied: SmallVec<[bool; 8]>,
     solid: bool,
 }
 
@@ -138,7 +139,7 @@ impl Junction {
     /// A junction at `at` from the contacts of every obstacle touching it; `solid` when `at` is
     /// strictly inside some obstacle (then no direction is free).
     pub fn new(at: DVec2, contacts: &[Contact], solid: bool) -> Junction {
-        let mut rays = Vec::with_capacity(contacts.len() * 2);
+        let mut rays: SmallVec<[Dir; 8]> = SmallVec::new();
         for c in contacts {
             match *c {
                 Contact::Ray(d) => rays.push(d),
@@ -153,7 +154,7 @@ impl Junction {
         let k = rays.len();
         let mut j = Junction {
             at,
-            occupied: vec![false; k],
+            occupied: smallvec::smallvec![false; k],
             rays,
             solid,
         };

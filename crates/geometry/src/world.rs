@@ -4,6 +4,7 @@ use crate::junction::{BOTH, Contact, Dir, Junction};
 use crate::predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
 use crate::shapes::{Aabb, Location, Obstacle, Workspace};
 use glam::DVec2;
+use smallvec::SmallVec;
 use std::cmp::Ordering;
 
 /// The paper's `dis(p, q)`: the Euclidean distance.
@@ -117,7 +118,7 @@ impl World {
 
     /// The free wedges around `x`, from every obstacle touching it and the workspace wall.
     pub fn junction(&self, x: DVec2) -> Junction {
-        let mut contacts = Vec::new();
+        let mut contacts = ContactList::new();
         let mut solid = !self.workspace.contains(x);
         for (i, b) in self.boxes.iter().enumerate() {
             if b.contains(x) {
@@ -189,7 +190,7 @@ impl World {
     }
 
     /// Records the contacts of obstacle `i` at `x`; returns true when `x` is strictly inside it.
-    fn contacts_at(&self, i: usize, x: DVec2, out: &mut Vec<Contact>) -> bool {
+    fn contacts_at(&self, i: usize, x: DVec2, out: &mut ContactList) -> bool {
         match &self.obstacles[i] {
             Obstacle::Linear(s) => {
                 let [a, b] = *s.ends();
@@ -221,7 +222,7 @@ impl World {
         }
     }
 
-    fn workspace_contacts(&self, x: DVec2, out: &mut Vec<Contact>) {
+    fn workspace_contacts(&self, x: DVec2, out: &mut ContactList) {
         let (lo, hi) = (self.workspace.min(), self.workspace.max());
         if x.y == lo.y {
             out.push(Contact::Sector(Dir::Axis(-1, 0), Dir::Axis(1, 0)));
@@ -322,8 +323,8 @@ impl World {
         touches.sort_by(|a, b| along(&a.0, &b.0).then(a.1.cmp(&b.1)));
         touches.dedup();
         // Stations along the leg: p, every distinct interior touch point, q; with side masks.
-        let mut stations: Vec<(DVec2, u8)> = vec![(p, BOTH)];
-        let mut contacts = Vec::new();
+        let mut stations: SmallVec<[(DVec2, u8); 8]> = smallvec::smallvec![(p, BOTH)];
+        let mut contacts = ContactList::new();
         let mut k = 0;
         while k < touches.len() {
             let x = touches[k].0;
@@ -351,7 +352,7 @@ impl World {
         };
         // Runs: maximal chains of stations joined by sliding intervals, with their masks.
         let last = stations.len() - 1;
-        let mut runs: Vec<(usize, usize, u8)> = Vec::new();
+        let mut runs: SmallVec<[(usize, usize, u8); 8]> = SmallVec::new();
         let (mut first, mut mask) = (0, stations[0].1);
         for w in 1..=last {
             if slides(stations[w - 1].0, stations[w].0) {
@@ -386,7 +387,7 @@ impl World {
             return true;
         }
         let end = |x: DVec2, from: Option<Dir>, to: Option<Dir>| -> u8 {
-            let mut contacts = Vec::new();
+            let mut contacts = ContactList::new();
             for (i, b) in self.boxes.iter().enumerate() {
                 if !matches!(only, Only::One(j) if j != i) && b.contains(x) {
                     self.contacts_at(i, x, &mut contacts);
@@ -401,11 +402,14 @@ impl World {
     }
 }
 
+/// The contacts at one point, stored inline.
+type ContactList = SmallVec<[Contact; 8]>;
+
 /// Touch points and collinear edges found by one leg scan.
 #[derive(Default)]
 struct Contacts {
-    touches: Vec<(DVec2, usize)>,
-    collinear: Vec<(DVec2, DVec2)>,
+    touches: SmallVec<[(DVec2, usize); 8]>,
+    collinear: SmallVec<[(DVec2, DVec2); 4]>,
 }
 
 /// How a clear leg touches obstacles, for checking it against the path around it.

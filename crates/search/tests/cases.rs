@@ -30,7 +30,9 @@ fn planners() -> Vec<Box<dyn Planner>> {
 fn check_all(w: &World, p: DVec2, q: DVec2) -> Plan {
     let best = Visgraph.plan(w, p, q).expect("optimum finds a path");
     for planner in planners() {
-        let plan = planner.plan(w, p, q).expect(planner.name());
+        let plan = planner
+            .plan(w, p, q)
+            .unwrap_or_else(|e| panic!("{}: {e}", planner.name()));
         assert_eq!(plan.path.first(), Some(&p), "{}", planner.name());
         assert_eq!(plan.path.last(), Some(&q), "{}", planner.name());
         assert_eq!(

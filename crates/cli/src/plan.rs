@@ -1,0 +1,216 @@
+//! `ppide gen`, `ppide plan`, and the default comparison.
+
+use crate::Failure;
+use clap::{Args, ValueEnum};
+use ppide_geometry::DVec2;
+use ppide_scene::{GenParams, Problem, Scenario, generate};
+use ppide_search::{PaperSearch, Plan, PlanError, Planner, Visgraph};
+use serde::Serialize;
+use std::io::Read;
+use std::time::Instant;
+
+/// The scenario `ppide` plans when run with no arguments.
+pub const DEFAULT_SCENARIO: &str = include_str!("default_scenario.json");
+
+#[derive(Args)]
+pub struct GenArgs {
+    /// Number of obstacles.
+    #[arg(long)]
+    obstacles: usize,
+    /// Total number of vertices (segments have 2, polygons at least 3).
+    #[arg(long)]
+    vertices: usize,
+    /// Random seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Side of the square workspace, in metres.
+    #[arg(long, default_value_t = 100.0)]
+    size: f64,
+}
+
+/// Which static planner to run.
+#[derive(Clone, Copy, ValueEnum, PartialEq, Eq, Debug)]
+pub enum PlannerName {
+    /// The paper's Algorithm 1, with reach-checked repair.
+    Paper,
+    /// The exact shortest path (visibility graph).
+    Visgraph,
+}
+
+#[derive(Args)]
+pub struct PlanArgs {
+    /// Scenario file, or `-` for stdin.
+    file: String,
+    /// The planner.
+    #[arg(long, value_enum, default_value_t = PlannerName::Paper)]
+    planner: PlannerName,
+    /// Run the shortcut pass after planning (paper planner).
+    #[arg(long)]
+    smooth: bool,
+}
+
+/// Reads a scenario file (or stdin for `-`) and validates it.
+pub fn load(file: &str) -> Result<(Scenario, Problem), Failure> {
+    let mut text = String::new();
+    if file == "-" {
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .map_err(|e| Failure::input(format!("stdin: {e}")))?;
+    } else {
+        text = std::fs::read_to_string(file).map_err(|e| Failure::input(format!("{file}: {e}")))?;
+    }
+    let scenario = Scenario::from_json(&text).map_err(|e| Failure::input(e.to_string()))?;
+    let problem = scenario
+        .validate()
+        .map_err(|e| Failure::input(e.to_string()))?;
+    Ok((scenario, problem))
+}
+
+pub fn generate_cmd(args: &GenArgs) -> Result<(), Failure> {
+    let scenario = generate(&GenParams {
+        obstacles: args.obstacles,
+        vertices: args.vertices,
+        seed: args.seed,
+        size: args.size,
+    })
+    .map_err(|e| Failure::input(e.to_string()))?;
+    println!("{}", scenario.to_json());
+    Ok(())
+}
+
+/// The JSON object `ppide plan` prints.
+#[derive(Serialize)]
+struct PlanOutput {
+    planner: &'static str,
+    smooth: bool,
+    length: f64,
+    straight: f64,
+    ratio: f64,
+    path: Vec<[f64; 2]>,
+    repairs: u32,
+    fallback: bool,
+    micros: f64,
+}
+
+fn planner(name: PlannerName, smooth: bool) -> Box<dyn Planner> {
+    match name {
+        PlannerName::Paper => Box::new(PaperSearch { smooth }),
+        PlannerName::Visgraph => Box::new(Visgraph),
+    }
+}
+
+/// Runs a planner, timing it; maps "no path" to exit code 1.
+fn run(p: &dyn Planner, problem: &Problem) -> Result<(Plan, f64), Failure> {
+    let t = Instant::now();
+    let plan = p.plan(&problem.world, problem.start, problem.goal);
+    let micros = t.elapsed().as_secs_f64() * 1e6;
+    match plan {
+        Ok(plan) => Ok((plan, micros)),
+        Err(PlanError::NoPath) => Err(Failure {
+            code: 1,
+            message: "no path".into(),
+        }),
+        Err(e) => Err(Failure::input(e.to_string())),
+    }
+}
+
+fn ratio(length: f64, start: DVec2, goal: DVec2) -> f64 {
+    let straight = start.distance(goal);
+    if straight > 0.0 {
+        length / straight
+    } else {
+        1.0
+    }
+}
+
+pub fn plan(args: &PlanArgs) -> Result<(), Failure> {
+    let (_, problem) = load(&args.file)?;
+    let smooth = args.smooth && args.planner == PlannerName::Paper;
+    let p = planner(args.planner, smooth);
+    let (plan, micros) = run(p.as_ref(), &problem)?;
+    let length = plan.length();
+    let out = PlanOutput {
+        planner: match args.planner {
+            PlannerName::Paper => "paper",
+            PlannerName::Visgraph => "visgraph",
+        },
+        smooth,
+        length,
+        straight: problem.start.distance(problem.goal),
+        ratio: ratio(length, problem.start, problem.goal),
+        path: plan.path.iter().map(|v| [v.x, v.y]).collect(),
+        repairs: plan.repairs,
+        fallback: plan.fallback,
+        micros,
+    };
+    println!("{}", serde_json::to_string(&out).unwrap_or_default());
+    Ok(())
+}
+
+/// `ppide` with no arguments: every planner on the embedded default scenario.
+pub fn compare_default() -> Result<(), Failure> {
+    let scenario =
+        Scenario::from_json(DEFAULT_SCENARIO).map_err(|e| Failure::input(e.to_string()))?;
+    let problem = scenario
+        .validate()
+        .map_err(|e| Failure::input(e.to_string()))?;
+    println!(
+        "ppide: default scenario ({} obstacles, {} vertices), p = ({}, {}), q = ({}, {}), |pq| = {:.3} m",
+        scenario.obstacles.len(),
+        scenario
+            .obstacles
+            .iter()
+            .map(|o| o.vertices.len())
+            .sum::<usize>(),
+        problem.start.x,
+        problem.start.y,
+        problem.goal.x,
+        problem.goal.y,
+        problem.start.distance(problem.goal)
+    );
+    println!();
+    println!(
+        "{:<14} {:>10} {:>7} {:>5} {:>8} {:>9} {:>10}",
+        "planner", "length/m", "R", "legs", "repairs", "fallback", "time/us"
+    );
+    let planners: [Box<dyn Planner>; 3] = [
+        Box::new(PaperSearch { smooth: false }),
+        Box::new(PaperSearch { smooth: true }),
+        Box::new(Visgraph),
+    ];
+    for p in &planners {
+        let (plan, micros) = run(p.as_ref(), &problem)?;
+        println!(
+            "{:<14} {:>10.3} {:>7.4} {:>5} {:>8} {:>9} {:>10.1}",
+            p.name(),
+            plan.length(),
+            ratio(plan.length(), problem.start, problem.goal),
+            plan.path.len() - 1,
+            plan.repairs,
+            plan.fallback,
+            micros
+        );
+    }
+    println!();
+    println!("R = length / |pq| (the paper's R); visgraph is the exact optimum.");
+    println!(
+        "Plan your own: ppide gen --obstacles 10 --vertices 50 --seed 1 > s.json && ppide plan s.json"
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_scenario_is_valid_and_solvable() {
+        let s = Scenario::from_json(DEFAULT_SCENARIO).unwrap();
+        let p = s.validate().unwrap();
+        let best = Visgraph.plan(&p.world, p.start, p.goal).unwrap();
+        assert!(
+            best.path.len() > 2,
+            "the default scene should need a detour"
+        );
+    }
+}

@@ -1,0 +1,252 @@
+//! End-to-end tests of the `ppide` binary: what a user sees on stdout, stderr and in the exit
+//! code.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn ppide(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ppide"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("ppide runs");
+    if let Some(text) = stdin {
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(text.as_bytes())
+            .unwrap();
+    } else {
+        drop(child.stdin.take());
+    }
+    child.wait_with_output().unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+const SCENE: &str = r#"{
+  "workspace": {"min": [0.0, 0.0], "max": [100.0, 100.0]},
+  "start": [5.0, 50.0],
+  "goal": [95.0, 50.0],
+  "obstacles": [
+    {"kind": "segment", "vertices": [[40.0, 20.0], [40.0, 60.0]]},
+    {"kind": "polygon", "vertices": [[60.0, 40.0], [70.0, 40.0], [70.0, 60.0], [60.0, 60.0]]}
+  ]
+}"#;
+
+/// Runs `ppide plan -` on a scene and expects exit code `code` and exactly one stderr line
+/// equal to `message`.
+fn expect_error(scene: &str, code: i32, message: &str) {
+    let o = ppide(&["plan", "-"], Some(scene));
+    assert_eq!(o.status.code(), Some(code), "stderr: {}", stderr(&o));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "one line expected: {err}");
+    assert!(
+        err.starts_with(&format!("error: {message}")),
+        "got {err:?}, want {message:?}"
+    );
+    assert!(stdout(&o).is_empty());
+}
+
+#[test]
+fn no_arguments_prints_the_comparison_table() {
+    let o = ppide(&[], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    for name in ["paper ", "paper+smooth", "visgraph"] {
+        assert!(out.contains(name), "{out}");
+    }
+}
+
+#[test]
+fn plan_prints_one_json_object_with_the_documented_fields() {
+    for planner in ["paper", "visgraph"] {
+        let o = ppide(&["plan", "-", "--planner", planner], Some(SCENE));
+        assert!(o.status.success(), "{}", stderr(&o));
+        let out = stdout(&o);
+        assert_eq!(out.lines().count(), 1);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["planner"], planner);
+        for key in ["length", "straight", "ratio", "micros"] {
+            assert!(v[key].as_f64().is_some(), "{key} in {out}");
+        }
+        assert_eq!(v["straight"], 90.0);
+        let ratio = v["length"].as_f64().unwrap() / 90.0;
+        assert!((v["ratio"].as_f64().unwrap() - ratio).abs() < 1e-12);
+        let path = v["path"].as_array().unwrap();
+        assert_eq!(path[0], serde_json::json!([5.0, 50.0]));
+        assert_eq!(path[path.len() - 1], serde_json::json!([95.0, 50.0]));
+        assert_eq!(v["fallback"], false);
+        assert!(v["repairs"].as_u64().is_some());
+    }
+}
+
+#[test]
+fn plan_reads_a_file_and_smooth_never_lengthens() {
+    let dir = std::env::temp_dir().join(format!("ppide-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("scene.json");
+    std::fs::write(&file, SCENE).unwrap();
+    let f = file.to_str().unwrap();
+    let len = |args: &[&str]| -> f64 {
+        let o = ppide(args, None);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        v["length"].as_f64().unwrap()
+    };
+    let raw = len(&["plan", f]);
+    let smooth = len(&["plan", f, "--smooth"]);
+    let best = len(&["plan", f, "--planner", "visgraph"]);
+    assert!(
+        smooth <= raw + 1e-9 && best <= smooth + 1e-9,
+        "{raw} {smooth} {best}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn gen_is_deterministic_and_pipes_into_plan() {
+    let args = [
+        "gen",
+        "--obstacles",
+        "10",
+        "--vertices",
+        "50",
+        "--seed",
+        "3",
+    ];
+    let a = ppide(&args, None);
+    let b = ppide(&args, None);
+    assert!(a.status.success(), "{}", stderr(&a));
+    assert_eq!(a.stdout, b.stdout);
+    let scene = stdout(&a);
+    let v: serde_json::Value = serde_json::from_str(&scene).unwrap();
+    assert_eq!(v["obstacles"].as_array().unwrap().len(), 10);
+    for planner in ["paper", "visgraph"] {
+        let o = ppide(&["plan", "-", "--planner", planner], Some(&scene));
+        assert!(o.status.success(), "{planner}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn gen_refuses_an_impossible_vertex_budget() {
+    let o = ppide(&["gen", "--obstacles", "10", "--vertices", "5"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).starts_with("error: vertices:"), "{}", stderr(&o));
+}
+
+#[test]
+fn malformed_json_is_exit_code_2() {
+    expect_error("{\"workspace\": [", 2, "");
+    expect_error(&SCENE.replace("5.0, 50.0", "NaN, 50.0"), 2, "start");
+}
+
+#[test]
+fn unknown_field_is_named() {
+    expect_error(
+        &SCENE.replace("\"goal\"", "\"speed\": 3, \"goal\""),
+        2,
+        "speed: unknown field `speed`",
+    );
+}
+
+#[test]
+fn infinite_number_is_named() {
+    expect_error(&SCENE.replace("95.0, 50.0", "1e400, 50.0"), 2, "goal");
+}
+
+#[test]
+fn polygon_with_two_vertices_is_named() {
+    expect_error(
+        &SCENE.replace(
+            "[[60.0, 40.0], [70.0, 40.0], [70.0, 60.0], [60.0, 60.0]]",
+            "[[60.0, 40.0], [70.0, 40.0]]",
+        ),
+        2,
+        "obstacles[1]: polygon needs at least 3 vertices, got 2",
+    );
+}
+
+#[test]
+fn zero_area_polygon_is_named() {
+    expect_error(
+        &SCENE.replace(
+            "[[60.0, 40.0], [70.0, 40.0], [70.0, 60.0], [60.0, 60.0]]",
+            "[[60.0, 40.0], [65.0, 40.0], [70.0, 40.0]]",
+        ),
+        2,
+        "obstacles[1]: polygon has zero area",
+    );
+}
+
+#[test]
+fn self_intersecting_polygon_names_the_edges() {
+    expect_error(
+        &SCENE.replace(
+            "[[60.0, 40.0], [70.0, 40.0], [70.0, 60.0], [60.0, 60.0]]",
+            "[[60.0, 40.0], [70.0, 60.0], [70.0, 40.0], [60.0, 60.0]]",
+        ),
+        2,
+        "obstacles[1]: polygon edges 0 and 2 cross",
+    );
+}
+
+#[test]
+fn zero_length_segment_is_named() {
+    expect_error(
+        &SCENE.replace(
+            "[[40.0, 20.0], [40.0, 60.0]]",
+            "[[40.0, 20.0], [40.0, 20.0]]",
+        ),
+        2,
+        "obstacles[0]: segment has zero length",
+    );
+}
+
+#[test]
+fn start_outside_the_workspace_is_named() {
+    expect_error(
+        &SCENE.replace("[5.0, 50.0]", "[-5.0, 50.0]"),
+        2,
+        "start: outside the workspace",
+    );
+}
+
+#[test]
+fn goal_inside_an_obstacle_is_named() {
+    expect_error(
+        &SCENE.replace("[95.0, 50.0]", "[65.0, 50.0]"),
+        2,
+        "goal: inside obstacles[1]",
+    );
+}
+
+#[test]
+fn unreachable_goal_is_exit_code_1() {
+    let boxed = SCENE.replace(
+        r#"{"kind": "segment", "vertices": [[40.0, 20.0], [40.0, 60.0]]},"#,
+        r#"{"kind": "polygon", "vertices": [[85.0, 40.0], [100.0, 40.0], [100.0, 60.0], [85.0, 60.0], [85.0, 52.0], [90.0, 52.0], [90.0, 48.0], [85.0, 48.0]]},
+           {"kind": "segment", "vertices": [[85.0, 48.0], [85.0, 52.0]]},"#,
+    );
+    let boxed = boxed.replace("[95.0, 50.0]", "[87.0, 50.0]");
+    for planner in ["paper", "visgraph"] {
+        let o = ppide(&["plan", "-", "--planner", planner], Some(&boxed));
+        assert_eq!(o.status.code(), Some(1), "{planner}: {}", stderr(&o));
+        assert_eq!(stderr(&o), "error: no path\n");
+    }
+}
+
+#[test]
+fn missing_file_is_exit_code_2() {
+    let o = ppide(&["plan", "/nonexistent/scene.json"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).starts_with("error: /nonexistent/scene.json:"));
+}
