@@ -1,0 +1,346 @@
+//! The paper's BP network, as MATLAB 2012b's Neural Network Toolbox builds and trains it.
+
+use crate::frame::Framing;
+use crate::linalg::spd_solve;
+use crate::scale::MapMinMax;
+use crate::{PredictError, Predictor, check_history};
+use faer::Mat;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// Neurons in the first hidden layer (the paper's S1).
+pub const S1: usize = 6;
+/// Neurons in the second hidden layer (the paper's S2).
+pub const S2: usize = 6;
+/// tansig's active input range, to which Nguyen-Widrow maps the inputs' range.
+const ACTIVE_RANGE: (f64, f64) = (-2.0, 2.0);
+/// At most this many of the most recent samples are used for training each round, so that the
+/// cost per round stays bounded on long runs.
+pub const MAX_HISTORY: usize = 24;
+
+/// trainlm's parameters (MATLAB's defaults).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LmConfig {
+    /// Maximum epochs.
+    pub epochs: usize,
+    /// Stop when the MSE is at or below this. MATLAB's default 0 is kept: with fewer samples
+    /// than weights the network interpolates, and `min_grad` ends the training.
+    pub goal: f64,
+    /// Stop when the gradient norm falls below this.
+    pub min_grad: f64,
+    /// Initial damping.
+    pub mu: f64,
+    /// Damping factor after an accepted step.
+    pub mu_dec: f64,
+    /// Damping factor after a rejected step.
+    pub mu_inc: f64,
+    /// Stop when the damping exceeds this.
+    pub mu_max: f64,
+}
+
+impl Default for LmConfig {
+    fn default() -> Self {
+        LmConfig {
+            epochs: 1000,
+            goal: 0.0,
+            min_grad: 1e-7,
+            mu: 1e-3,
+            mu_dec: 0.1,
+            mu_inc: 10.0,
+            mu_max: 1e10,
+        }
+    }
+}
+
+/// Why training stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StopReason {
+    /// The epoch limit.
+    Epochs,
+    /// The MSE reached the goal.
+    Goal,
+    /// The gradient fell below `min_grad`.
+    MinGrad,
+    /// The damping exceeded `mu_max`: no step lowers the error any more.
+    MuMax,
+}
+
+/// The record of one training run (the data of the paper's Fig. 6).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BpTraining {
+    /// MSE (in the scaled target units) before training and after every epoch.
+    pub mse: Vec<f64>,
+    /// Why training stopped.
+    pub stop: StopReason,
+}
+
+/// An r-S1-S2-1 network's weights, flattened: W1 (S1×r, row-major), b1, W2
+/// (S2×S1), b2, W3 (1×S2), b3.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Net {
+    r: usize,
+    w: Vec<f64>,
+}
+
+impl Net {
+    fn n_params(r: usize) -> usize {
+        S1 * r + S1 + S2 * S1 + S2 + S2 + 1
+    }
+
+    /// Nguyen-Widrow initial weights (MATLAB's initnw) for the hidden layers, uniform [-1, 1]
+    /// for the linear output layer.
+    pub fn nguyen_widrow(r: usize, rng: &mut ChaCha8Rng) -> Net {
+        let mut w = Vec::with_capacity(Net::n_params(r));
+        for (s, inputs) in [(S1, r), (S2, S1)] {
+            let w_mag = 0.7 * (s as f64).powf(1.0 / inputs as f64);
+            let mut rows = Vec::with_capacity(s);
+            for _ in 0..s {
+                let row = loop {
+                    let row: Vec<f64> = (0..inputs).map(|_| rng.random_range(-1.0..=1.0)).collect();
+                    let norm = row.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    if norm > 0.0 {
+                        break row
+                            .into_iter()
+                            .map(|v| v / norm * w_mag)
+                            .collect::<Vec<_>>();
+                    }
+                };
+                rows.push(row);
+            }
+            let biases: Vec<f64> = (0..s)
+                .map(|k| {
+                    let lin = if s == 1 {
+                        0.0
+                    } else {
+                        -1.0 + 2.0 * k as f64 / (s - 1) as f64
+                    };
+                    w_mag * lin * rows[k][0].signum()
+                })
+                .collect();
+            // Net inputs of [-1, 1] are mapped to the active range; the layer's inputs are
+            // already in [-1, 1] (mapminmax, or tansig outputs), so no input-range scaling.
+            let x = 0.5 * (ACTIVE_RANGE.1 - ACTIVE_RANGE.0);
+            let y = 0.5 * (ACTIVE_RANGE.1 + ACTIVE_RANGE.0);
+            for row in &rows {
+                w.extend(row.iter().map(|v| v * x));
+            }
+            w.extend(biases.iter().map(|b| b * x + y));
+        }
+        w.extend((0..=S2).map(|_| rng.random_range(-1.0..=1.0)));
+        Net { r, w }
+    }
+
+    /// The output for input `x`; with `jac`, also dy/dw for every weight (back-propagation).
+    pub fn eval(&self, x: &[f64], jac: Option<&mut [f64]>) -> f64 {
+        let r = self.r;
+        let w = &self.w;
+        let (o_b1, o_w2) = (S1 * r, S1 * r + S1);
+        let (o_b2, o_w3) = (o_w2 + S2 * S1, o_w2 + S2 * S1 + S2);
+        let o_b3 = o_w3 + S2;
+        let mut a1 = [0.0; S1];
+        for k in 0..S1 {
+            let z: f64 = (0..r).map(|i| w[k * r + i] * x[i]).sum::<f64>() + w[o_b1 + k];
+            a1[k] = z.tanh();
+        }
+        let mut a2 = [0.0; S2];
+        for j in 0..S2 {
+            let z: f64 = (0..S1).map(|k| w[o_w2 + j * S1 + k] * a1[k]).sum::<f64>() + w[o_b2 + j];
+            a2[j] = z.tanh();
+        }
+        let y = (0..S2).map(|j| w[o_w3 + j] * a2[j]).sum::<f64>() + w[o_b3];
+        if let Some(g) = jac {
+            g[o_b3] = 1.0;
+            let mut d2 = [0.0; S2];
+            for j in 0..S2 {
+                g[o_w3 + j] = a2[j];
+                d2[j] = w[o_w3 + j] * (1.0 - a2[j] * a2[j]);
+                g[o_b2 + j] = d2[j];
+                for k in 0..S1 {
+                    g[o_w2 + j * S1 + k] = d2[j] * a1[k];
+                }
+            }
+            for k in 0..S1 {
+                let d1 = (0..S2).map(|j| d2[j] * w[o_w2 + j * S1 + k]).sum::<f64>()
+                    * (1.0 - a1[k] * a1[k]);
+                g[o_b1 + k] = d1;
+                for i in 0..r {
+                    g[k * r + i] = d1 * x[i];
+                }
+            }
+        }
+        y
+    }
+
+    /// The weights, flattened.
+    pub fn weights(&self) -> &[f64] {
+        &self.w
+    }
+
+    /// Replaces the weights (same length).
+    pub fn set_weights(&mut self, w: &[f64]) {
+        self.w.copy_from_slice(w);
+    }
+
+    fn mse(&self, xs: &[Vec<f64>], ts: &[f64]) -> f64 {
+        xs.iter()
+            .zip(ts)
+            .map(|(x, t)| (t - self.eval(x, None)).powi(2))
+            .sum::<f64>()
+            / ts.len() as f64
+    }
+
+    /// Levenberg-Marquardt training (MATLAB's trainlm). Every accepted step strictly lowers
+    /// the MSE.
+    pub fn train_lm(&mut self, xs: &[Vec<f64>], ts: &[f64], cfg: &LmConfig) -> BpTraining {
+        let (n, p) = (ts.len(), self.w.len());
+        let mut mse = self.mse(xs, ts);
+        let mut curve = vec![mse];
+        let mut mu = cfg.mu;
+        let mut jac = Mat::<f64>::zeros(n, p);
+        let mut row = vec![0.0; p];
+        let mut e = vec![0.0; n];
+        for _ in 0..cfg.epochs {
+            if mse <= cfg.goal {
+                return BpTraining {
+                    mse: curve,
+                    stop: StopReason::Goal,
+                };
+            }
+            for (i, (x, t)) in xs.iter().zip(ts).enumerate() {
+                e[i] = t - self.eval(x, Some(&mut row));
+                for (j, v) in row.iter().enumerate() {
+                    jac[(i, j)] = *v;
+                }
+            }
+            // Gradient of the sum of squared errors: 2 J^T e.
+            let grad = 2.0
+                * (0..p)
+                    .map(|j| (0..n).map(|i| jac[(i, j)] * e[i]).sum::<f64>().powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+            if grad < cfg.min_grad {
+                return BpTraining {
+                    mse: curve,
+                    stop: StopReason::MinGrad,
+                };
+            }
+            // With fewer samples than weights, solve the n×n system of the identity
+            // (J^T J + mu I)^-1 J^T = J^T (J J^T + mu I)^-1.
+            let jjt = &jac * jac.transpose();
+            let jtj = (n >= p).then(|| jac.transpose() * &jac);
+            let jte: Vec<f64> = (0..p)
+                .map(|j| (0..n).map(|i| jac[(i, j)] * e[i]).sum())
+                .collect();
+            loop {
+                let dx: Option<Vec<f64>> = match &jtj {
+                    None => {
+                        let k =
+                            Mat::from_fn(n, n, |i, j| jjt[(i, j)] + if i == j { mu } else { 0.0 });
+                        spd_solve(&k, &e).map(|s| {
+                            (0..p)
+                                .map(|j| (0..n).map(|i| jac[(i, j)] * s[i]).sum())
+                                .collect()
+                        })
+                    }
+                    Some(jtj) => {
+                        let k =
+                            Mat::from_fn(p, p, |i, j| jtj[(i, j)] + if i == j { mu } else { 0.0 });
+                        spd_solve(&k, &jte)
+                    }
+                };
+                if let Some(dx) = dx {
+                    let old = self.w.clone();
+                    for (w, d) in self.w.iter_mut().zip(&dx) {
+                        *w += d;
+                    }
+                    let new_mse = self.mse(xs, ts);
+                    if new_mse < mse {
+                        mse = new_mse;
+                        mu = (mu * cfg.mu_dec).max(1e-20);
+                        break;
+                    }
+                    self.w = old;
+                }
+                mu *= cfg.mu_inc;
+                if mu > cfg.mu_max {
+                    return BpTraining {
+                        mse: curve,
+                        stop: StopReason::MuMax,
+                    };
+                }
+            }
+            curve.push(mse);
+        }
+        BpTraining {
+            mse: curve,
+            stop: StopReason::Epochs,
+        }
+    }
+}
+
+/// The paper's BP predictor: an r-6-6-1 tansig/tansig/purelin network, mapminmax scaling,
+/// Nguyen-Widrow initial weights from the seed, Levenberg-Marquardt training, retrained every
+/// call on the last [`MAX_HISTORY`] samples.
+///
+/// No warm start: every call trains from the seed's initial weights, so a round's prediction
+/// depends only on the history and the seed (reproducible, and one bad round does not poison
+/// the next).
+#[derive(Debug, Clone)]
+pub struct Bp {
+    framing: Framing,
+    window: usize,
+    seed: u64,
+    /// Training parameters.
+    pub config: LmConfig,
+    last: Option<BpTraining>,
+}
+
+impl Bp {
+    /// A BP predictor.
+    pub fn new(framing: Framing, window: usize, seed: u64) -> Bp {
+        Bp {
+            framing,
+            window,
+            seed,
+            config: LmConfig::default(),
+            last: None,
+        }
+    }
+
+    /// The training record of the last prediction.
+    pub fn last_training(&self) -> Option<&BpTraining> {
+        self.last.as_ref()
+    }
+}
+
+impl Predictor for Bp {
+    fn name(&self) -> &'static str {
+        "bp"
+    }
+
+    fn predict(&mut self, h: &[f64], steps: usize) -> Result<Vec<f64>, PredictError> {
+        if self.framing == Framing::Window && self.window == 0 {
+            return Err(PredictError::BadParameter("window: must be at least 1"));
+        }
+        check_history(h, self.framing.min_history(self.window).max(2))?;
+        let recent = &h[h.len().saturating_sub(MAX_HISTORY)..];
+        let pairs = self.framing.pairs(recent, self.window);
+        let in_scale: Vec<MapMinMax> = (0..pairs.dim)
+            .map(|d| MapMinMax::fit(pairs.inputs.iter().map(|x| x[d])))
+            .collect();
+        let out_scale = MapMinMax::fit(pairs.targets.iter().copied());
+        let scale_in =
+            |x: &[f64]| -> Vec<f64> { x.iter().zip(&in_scale).map(|(v, s)| s.apply(*v)).collect() };
+        let xs: Vec<Vec<f64>> = pairs.inputs.iter().map(|x| scale_in(x)).collect();
+        let ts: Vec<f64> = pairs.targets.iter().map(|t| out_scale.apply(*t)).collect();
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        let mut net = Net::nguyen_widrow(pairs.dim, &mut rng);
+        self.last = Some(net.train_lm(&xs, &ts, &self.config));
+        let mut known = recent.to_vec();
+        for _ in 0..steps {
+            let x = scale_in(&self.framing.next_input(&known, self.window));
+            known.push(out_scale.reverse(net.eval(&x, None)));
+        }
+        Ok(known[recent.len()..].to_vec())
+    }
+}

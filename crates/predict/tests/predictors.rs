@@ -1,0 +1,197 @@
+//! The predictors against the paper's three motions and against their own definitions.
+
+use ppide_predict::{
+    Ar, Bp, Framing, LmConfig, Net, PredictError, Predictor, PredictorKind, Rbf, SPREAD, Settings,
+    StopReason,
+};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+fn x1() -> Vec<f64> {
+    (1..=11).map(|t| 0.3 + 0.6 * (t - 1) as f64).collect()
+}
+fn x2() -> Vec<f64> {
+    (1..=11).map(|t| -0.1 * (t * t) as f64).collect()
+}
+fn circle(f: fn(f64) -> f64) -> Vec<f64> {
+    (1..=11)
+        .map(|t| f(std::f64::consts::PI / 5.0 * (t - 1) as f64))
+        .collect()
+}
+
+#[test]
+fn bp_jacobian_equals_finite_differences() {
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    for r in [1, 2, 4] {
+        let net = Net::nguyen_widrow(r, &mut rng);
+        let x: Vec<f64> = (0..r).map(|i| 0.3 - 0.4 * i as f64).collect();
+        let mut jac = vec![0.0; net.weights().len()];
+        net.eval(&x, Some(&mut jac));
+        for k in 0..jac.len() {
+            let h = 1e-6;
+            let mut plus = net.clone();
+            let mut w = net.weights().to_vec();
+            w[k] += h;
+            plus.set_weights(&w);
+            let mut minus = net.clone();
+            w[k] -= 2.0 * h;
+            minus.set_weights(&w);
+            let fd = (plus.eval(&x, None) - minus.eval(&x, None)) / (2.0 * h);
+            let scale = jac[k].abs().max(1e-3);
+            assert!(
+                (fd - jac[k]).abs() / scale < 1e-6,
+                "r={r} weight {k}: analytic {} vs finite difference {fd}",
+                jac[k]
+            );
+        }
+    }
+}
+
+#[test]
+fn every_accepted_lm_step_lowers_the_mse_and_training_stops_for_a_reason() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let xs: Vec<Vec<f64>> = (0..5).map(|i| vec![-1.0 + 0.5 * i as f64]).collect();
+    let ts: Vec<f64> = xs.iter().map(|x| (2.0 * x[0]).sin()).collect();
+    let mut net = Net::nguyen_widrow(1, &mut rng);
+    let tr = net.train_lm(&xs, &ts, &LmConfig::default());
+    assert!(tr.mse.windows(2).all(|w| w[1] < w[0]), "{:?}", tr.mse);
+    assert!(
+        tr.mse.len() - 1 < 1000,
+        "interpolating 5 points takes far fewer than 1000 epochs"
+    );
+    assert!(matches!(
+        tr.stop,
+        StopReason::MinGrad | StopReason::Goal | StopReason::MuMax
+    ));
+    assert!(*tr.mse.last().unwrap() < 1e-12, "{:?}", tr.mse);
+    // With an epoch limit of 2 the reason is the limit.
+    let mut net = Net::nguyen_widrow(1, &mut ChaCha8Rng::seed_from_u64(5));
+    let cfg = LmConfig {
+        epochs: 2,
+        ..LmConfig::default()
+    };
+    assert_eq!(net.train_lm(&xs, &ts, &cfg).stop, StopReason::Epochs);
+}
+
+#[test]
+fn newrbe_reproduces_its_training_targets() {
+    for framing in [Framing::Window, Framing::Time] {
+        for series in [x1(), x2(), circle(f64::cos)] {
+            let rbf = Rbf::new(framing, 2, SPREAD);
+            let (outs, targets) = rbf.training_outputs(&series[..8]).unwrap();
+            for (o, t) in outs.iter().zip(&targets) {
+                assert!((o - t).abs() < 1e-9, "{framing:?}: {o} vs {t}");
+            }
+        }
+    }
+}
+
+#[test]
+fn ar_predicts_the_three_paper_motions_exactly_from_round_6() {
+    for series in [x1(), x2(), circle(f64::cos), circle(f64::sin)] {
+        for round in 6..=11 {
+            let got = Ar::new(2).predict(&series[..round - 1], 1).unwrap()[0];
+            assert!(
+                (got - series[round - 1]).abs() < 1e-9,
+                "round {round}: {got}"
+            );
+        }
+    }
+}
+
+#[test]
+fn ar_multi_step_rolls_forward() {
+    let s = circle(f64::sin);
+    let got = Ar::new(2).predict(&s[..5], 6).unwrap();
+    for (k, g) in got.iter().enumerate() {
+        assert!((g - s[5 + k]).abs() < 1e-9);
+    }
+}
+
+/// A network that predicts worse than "the obstacle stands still" is broken: on X1 standing
+/// still errs by one step, 0.6, every round. Averaged over ten seeds and rounds 6-11, the BP
+/// network must beat that (measured: about 0.42 with the default settings).
+#[test]
+fn bp_beats_standing_still_on_uniform_motion() {
+    let s = x1();
+    let mut total = 0.0;
+    for seed in 1..=10 {
+        let settings = Settings {
+            seed,
+            ..Settings::default()
+        };
+        for round in 6..=11 {
+            let got = PredictorKind::Bp
+                .build(&settings)
+                .predict(&s[..round - 1], 1)
+                .unwrap()[0];
+            total += (got - s[round - 1]).abs();
+        }
+    }
+    let mean = total / 60.0;
+    assert!(mean < 0.6, "mean |X1 - X1*| = {mean}");
+}
+
+#[test]
+fn bp_is_deterministic_for_a_seed() {
+    let s = x2();
+    let a = Bp::new(Framing::Time, 2, 9).predict(&s[..7], 3).unwrap();
+    let b = Bp::new(Framing::Time, 2, 9).predict(&s[..7], 3).unwrap();
+    assert_eq!(a, b);
+    let c = Bp::new(Framing::Time, 2, 10).predict(&s[..7], 3).unwrap();
+    assert_ne!(a, c);
+}
+
+#[test]
+fn bp_on_a_constant_series_stays_put() {
+    let got = Bp::new(Framing::Window, 2, 1)
+        .predict(&[2.5; 6], 2)
+        .unwrap();
+    assert!(got.iter().all(|v| (v - 2.5).abs() < 1e-9), "{got:?}");
+}
+
+#[test]
+fn bad_histories_are_typed_errors() {
+    for kind in PredictorKind::ALL {
+        let mut p = kind.build(&Settings::default());
+        assert!(
+            matches!(p.predict(&[], 1), Err(PredictError::TooShort { .. })),
+            "{}",
+            kind.name()
+        );
+        assert_eq!(
+            p.predict(&[1.0, f64::NAN, 2.0, 3.0], 1),
+            Err(PredictError::NonFinite { index: 1 })
+        );
+        assert_eq!(
+            p.predict(&[1.0, f64::INFINITY, 2.0, 3.0], 1),
+            Err(PredictError::NonFinite { index: 1 })
+        );
+    }
+    for kind in [
+        PredictorKind::Bp,
+        PredictorKind::Rbf,
+        PredictorKind::Ar,
+        PredictorKind::Cv,
+    ] {
+        assert!(matches!(
+            kind.build(&Settings::default()).predict(&[1.0], 1),
+            Err(PredictError::TooShort { .. })
+        ));
+    }
+    let window = Settings {
+        framing: Framing::Window,
+        window: 6,
+        ..Settings::default()
+    };
+    for kind in [PredictorKind::Bp, PredictorKind::Rbf] {
+        assert_eq!(
+            kind.build(&window).predict(&[1.0, 2.0, 3.0], 1),
+            Err(PredictError::TooShort { needed: 7, got: 3 })
+        );
+    }
+    assert!(matches!(
+        Ar::new(0).predict(&[1.0, 2.0], 1),
+        Err(PredictError::BadParameter(_))
+    ));
+}
