@@ -250,3 +250,76 @@ fn missing_file_is_exit_code_2() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).starts_with("error: /nonexistent/scene.json:"));
 }
+
+#[test]
+fn predict_prints_the_predictions() {
+    let o = ppide(
+        &[
+            "predict",
+            "--predictor",
+            "ar",
+            "--history",
+            "0.3,0.9,1.5,2.1,2.7",
+            "--steps",
+            "2",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["predictor"], "ar");
+    let p = v["predictions"].as_array().unwrap();
+    assert_eq!(p.len(), 2);
+    assert!((p[0].as_f64().unwrap() - 3.3).abs() < 1e-9);
+    for predictor in ["bp", "rbf", "cv", "ca", "last"] {
+        let o = ppide(
+            &[
+                "predict",
+                "--predictor",
+                predictor,
+                "--history",
+                "-0.1,-0.4,-0.9,-1.6,-2.5",
+            ],
+            None,
+        );
+        assert!(o.status.success(), "{predictor}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn predict_bad_history_is_exit_code_2() {
+    let o = ppide(&["predict", "--predictor", "cv", "--history", "1.0"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        stderr(&o),
+        "error: history: needs at least 2 samples, got 1\n"
+    );
+    let o = ppide(
+        &["predict", "--predictor", "cv", "--history", "1.0,abc"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o), "error: history[1]: `abc` is not a number\n");
+    let o = ppide(
+        &["predict", "--predictor", "cv", "--history", "1.0,NaN"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o), "error: history[1]: not a finite number\n");
+    let o = ppide(
+        &[
+            "predict",
+            "--predictor",
+            "bp",
+            "--history",
+            "1,2,3",
+            "--framing",
+            "window",
+            "--window",
+            "5",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).starts_with("error: history: needs at least 6"));
+}

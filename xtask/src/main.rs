@@ -1,5 +1,7 @@
 //! Repository chores, run as `cargo xtask <task>` (an alias in .cargo/config.toml).
 //!
+//! - `cargo xtask tables [--check]`: regenerate docs/tables.md (the paper's tables with our
+//!   figures beside them); `--check` fails when the committed file is stale.
 //! - `cargo xtask proptest [--cases N]`: the property tests of reach and the planners with many
 //!   cases (default 20000), in release mode.
 //! - `cargo xtask static-stats [--sims N] [--seed S]`: the paper's search against the exact
@@ -10,13 +12,16 @@
 use std::process::{Command, ExitCode};
 
 fn usage() -> ExitCode {
-    eprintln!("usage: cargo xtask proptest [--cases N] | static-stats [--sims N] [--seed S]");
+    eprintln!(
+        "usage: cargo xtask tables [--check] | proptest [--cases N] | static-stats [--sims N] [--seed S]"
+    );
     ExitCode::from(2)
 }
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
+        Some("tables") => tables(&args[1..]),
         Some("proptest") => proptest(&args[1..]),
         Some("static-stats") => static_stats(&args[1..]),
         _ => usage(),
@@ -121,4 +126,36 @@ fn static_stats(args: &[String]) -> ExitCode {
         }
     }
     ExitCode::SUCCESS
+}
+
+fn tables(args: &[String]) -> ExitCode {
+    let check = match args {
+        [] => false,
+        [flag] if flag == "--check" => true,
+        _ => return usage(),
+    };
+    let path = xtask::workspace_root().join(xtask::TABLES_PATH);
+    let fresh = xtask::tables_markdown();
+    if check {
+        let current = std::fs::read_to_string(&path).unwrap_or_default();
+        if current != fresh {
+            eprintln!(
+                "{} is stale: run `cargo xtask tables` and commit",
+                xtask::TABLES_PATH
+            );
+            return ExitCode::FAILURE;
+        }
+        eprintln!("{} is up to date", xtask::TABLES_PATH);
+        return ExitCode::SUCCESS;
+    }
+    match std::fs::write(&path, fresh) {
+        Ok(()) => {
+            eprintln!("wrote {}", xtask::TABLES_PATH);
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("xtask: {}: {e}", path.display());
+            ExitCode::FAILURE
+        }
+    }
 }

@@ -10,6 +10,7 @@
 //! | 2 | bad input: usage, unreadable file, malformed JSON, invalid scenario |
 
 mod plan;
+mod predict;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -29,6 +30,8 @@ enum Command {
     Gen(plan::GenArgs),
     /// Plan a path through a scenario file and print one JSON object.
     Plan(plan::PlanArgs),
+    /// Predict the next values of a series with one of the motion predictors.
+    Predict(predict::PredictArgs),
 }
 
 /// An error for the user: one line, and the exit code it maps to.
@@ -55,6 +58,7 @@ fn main() -> ExitCode {
         None => plan::compare_default(),
         Some(Command::Gen(args)) => plan::generate_cmd(&args),
         Some(Command::Plan(args)) => plan::plan(&args),
+        Some(Command::Predict(args)) => predict::predict(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

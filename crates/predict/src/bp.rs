@@ -15,8 +15,10 @@ pub const S2: usize = 6;
 /// tansig's active input range, to which Nguyen-Widrow maps the inputs' range.
 const ACTIVE_RANGE: (f64, f64) = (-2.0, 2.0);
 /// At most this many of the most recent samples are used for training each round, so that the
-/// cost per round stays bounded on long runs.
-pub const MAX_HISTORY: usize = 24;
+/// cost per round stays bounded on long runs. Measured on a smooth test series: trainlm stops
+/// (min_grad) after 5 epochs with 5-8 samples, 10 with 12, 24 with 16 and 583 with 24, so 12
+/// keeps one fit-and-predict near 0.13 ms (docs/performance.md).
+pub const MAX_HISTORY: usize = 12;
 
 /// trainlm's parameters (MATLAB's defaults).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,5 +1,6 @@
 //! The paper's RBF network: MATLAB's newrbe (exact design).
 
+use crate::bp::MAX_HISTORY;
 use crate::frame::Framing;
 use crate::linalg::basic_solution;
 use crate::{PredictError, Predictor, check_history};
@@ -107,13 +108,17 @@ impl Predictor for Rbf {
         "rbf"
     }
 
+    /// Fits on the last [`MAX_HISTORY`] samples, as the BP network does, so that the cost
+    /// (one neuron per sample, a QR of that size) stays bounded on long runs.
     fn predict(&mut self, h: &[f64], steps: usize) -> Result<Vec<f64>, PredictError> {
-        let f = self.fit(h)?;
-        let mut known = h.to_vec();
+        check_history(h, 0)?;
+        let recent = &h[h.len().saturating_sub(MAX_HISTORY)..];
+        let f = self.fit(recent)?;
+        let mut known = recent.to_vec();
         for _ in 0..steps {
             let x = self.framing.next_input(&known, self.window);
             known.push(f.eval(&x));
         }
-        Ok(known[h.len()..].to_vec())
+        Ok(known[recent.len()..].to_vec())
     }
 }

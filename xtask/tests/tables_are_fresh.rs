@@ -1,0 +1,13 @@
+//! Stale tables fail `cargo test`: docs/tables.md must be what `cargo xtask tables` writes.
+
+#[test]
+fn docs_tables_md_is_up_to_date() {
+    let path = xtask::workspace_root().join(xtask::TABLES_PATH);
+    let current = std::fs::read_to_string(&path).unwrap_or_default();
+    let fresh = xtask::tables_markdown();
+    assert!(
+        current == fresh,
+        "{} is stale: run `cargo xtask tables` and commit",
+        xtask::TABLES_PATH
+    );
+}
