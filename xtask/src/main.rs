@@ -83,6 +83,7 @@ fn static_stats(args: &[String]) -> ExitCode {
                     vertices: v,
                     seed: s,
                     size: 100.0,
+                    max_obstacle_speed: None,
                 })
                 .expect("generator parameters are valid")
                 .validate()

@@ -26,6 +26,12 @@ pub struct GenArgs {
     /// Side of the square workspace, in metres.
     #[arg(long, default_value_t = 100.0)]
     size: f64,
+    /// Give the obstacles random motions (and add robot, round and time-limit fields).
+    #[arg(long)]
+    dynamic: bool,
+    /// With --dynamic: the fastest an obstacle moves, m/s.
+    #[arg(long, default_value_t = ppide_scene::DEFAULT_MAX_OBSTACLE_SPEED)]
+    max_obstacle_speed: f64,
 }
 
 /// Which static planner to run.
@@ -72,6 +78,7 @@ pub fn generate_cmd(args: &GenArgs) -> Result<(), Failure> {
         vertices: args.vertices,
         seed: args.seed,
         size: args.size,
+        max_obstacle_speed: args.dynamic.then_some(args.max_obstacle_speed),
     })
     .map_err(|e| Failure::input(e.to_string()))?;
     println!("{}", scenario.to_json());

@@ -261,6 +261,20 @@ impl Polygon {
         }
     }
 
+    /// This polygon moved rigidly: rotated by `angle` about `pivot`, then translated by
+    /// `shift`. Orientation and simplicity are kept (up to rounding), so it is not
+    /// re-validated.
+    pub fn moved(&self, pivot: DVec2, angle: f64, shift: DVec2) -> Polygon {
+        Polygon {
+            vertices: self
+                .vertices
+                .iter()
+                .map(|&v| rigid(v, pivot, angle, shift))
+                .collect(),
+            ccw: self.ccw,
+        }
+    }
+
     /// The centroid of the enclosed area (the reference point for rigid motion).
     pub fn centroid(&self) -> DVec2 {
         let n = self.vertices.len();
@@ -275,6 +289,17 @@ impl Polygon {
         }
         o + c / (3.0 * area2)
     }
+}
+
+/// `v` rotated by `angle` about `pivot`, then translated by `shift`.
+#[inline]
+pub fn rigid(v: DVec2, pivot: DVec2, angle: f64, shift: DVec2) -> DVec2 {
+    if angle == 0.0 {
+        return v + shift;
+    }
+    let (s, c) = angle.sin_cos();
+    let d = v - pivot;
+    pivot + DVec2::new(c * d.x - s * d.y, s * d.x + c * d.y) + shift
 }
 
 /// Where a point lies relative to a closed region.
@@ -303,6 +328,80 @@ impl Obstacle {
         match self {
             Obstacle::Linear(s) => s.ends(),
             Obstacle::Planar(p) => p.vertices(),
+        }
+    }
+
+    /// The reference point of rigid motion: a polygon's area centroid, a segment's midpoint.
+    pub fn reference_point(&self) -> DVec2 {
+        match self {
+            Obstacle::Linear(s) => (s.ends[0] + s.ends[1]) * 0.5,
+            Obstacle::Planar(p) => p.centroid(),
+        }
+    }
+
+    /// This obstacle moved rigidly (see [`Polygon::moved`]). A segment's endpoints stay
+    /// distinct under rotation and translation.
+    pub fn moved(&self, pivot: DVec2, angle: f64, shift: DVec2) -> Obstacle {
+        match self {
+            Obstacle::Linear(s) => Obstacle::Linear(Segment {
+                ends: s.ends.map(|v| rigid(v, pivot, angle, shift)),
+            }),
+            Obstacle::Planar(p) => Obstacle::Planar(p.moved(pivot, angle, shift)),
+        }
+    }
+
+    /// Whether a point moving straight from `a` to `b` would hit this obstacle: cross a
+    /// segment at a single interior point, or be strictly inside a polygon at some instant.
+    /// Grazing a vertex and sliding along an edge do not count. Exact.
+    pub fn collides(&self, a: DVec2, b: DVec2) -> bool {
+        use crate::junction::{Contact, Dir, Junction};
+        match self {
+            Obstacle::Linear(s) => segments_meet(a, b, s.ends[0], s.ends[1]) == SegmentsMeet::Cross,
+            Obstacle::Planar(poly) => {
+                let n = poly.vertices.len();
+                let mut touched = false;
+                for k in 0..n {
+                    let (e0, e1) = (poly.vertices[k], poly.vertices[(k + 1) % n]);
+                    match segments_meet(a, b, e0, e1) {
+                        SegmentsMeet::Cross => return true,
+                        SegmentsMeet::Touch => touched = true,
+                        SegmentsMeet::Apart => {}
+                    }
+                }
+                if !touched || a == b {
+                    return poly.locate(a) == Location::Inside;
+                }
+                // Every contact point: the directions toward a and b must not point inside.
+                let sector_at = |x: DVec2| -> Option<Contact> {
+                    if let Some(k) = poly.vertices.iter().position(|&v| v == x) {
+                        let (prev, next) = poly.ccw_neighbours(k);
+                        return Some(Contact::Sector(Dir::Toward(next), Dir::Toward(prev)));
+                    }
+                    (0..n).find_map(|k| {
+                        let (e0, e1) = poly.ccw_edge(k);
+                        on_segment(e0, e1, x)
+                            .then_some(Contact::Sector(Dir::Toward(e1), Dir::Toward(e0)))
+                    })
+                };
+                let on_ab =
+                    |x: DVec2| orient(a, b, x) == Ordering::Equal && collinear_between(a, b, x);
+                let points = poly
+                    .vertices
+                    .iter()
+                    .copied()
+                    .filter(|&v| on_ab(v))
+                    .chain([a, b]);
+                for x in points {
+                    let Some(c) = sector_at(x) else { continue };
+                    let j = Junction::new(x, &[c], false);
+                    if (x != a && !j.admits(Dir::Toward(a)))
+                        || (x != b && !j.admits(Dir::Toward(b)))
+                    {
+                        return true;
+                    }
+                }
+                false
+            }
         }
     }
 
@@ -448,5 +547,47 @@ mod tests {
     fn centroid_of_a_square() {
         let s = Polygon::new(pts(&[(1., 1.), (3., 1.), (3., 3.), (1., 3.)])).unwrap();
         assert!((s.centroid() - DVec2::new(2.0, 2.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn collides_only_on_strict_entry() {
+        let sq =
+            Obstacle::Planar(Polygon::new(pts(&[(0., 0.), (2., 0.), (2., 2.), (0., 2.)])).unwrap());
+        let v = DVec2::new;
+        assert!(sq.collides(v(-1., 1.), v(3., 1.)));
+        assert!(
+            sq.collides(v(0., 0.), v(2., 2.)),
+            "a diagonal enters the interior"
+        );
+        assert!(!sq.collides(v(-1., 0.), v(3., 0.)), "sliding along an edge");
+        assert!(!sq.collides(v(-1., 1.), v(1., 3.)), "grazing a corner");
+        assert!(sq.collides(v(1., 1.), v(1., 1.)), "standing inside");
+        assert!(
+            !sq.collides(v(0., 1.), v(0., 1.)),
+            "standing on the boundary"
+        );
+        let wall = Obstacle::Linear(Segment::new(v(0., 0.), v(0., 2.)).unwrap());
+        assert!(wall.collides(v(-1., 1.), v(1., 1.)));
+        assert!(
+            !wall.collides(v(-1., 2.), v(1., 2.)),
+            "through the endpoint"
+        );
+    }
+
+    #[test]
+    fn moved_rotates_about_the_pivot() {
+        let s = Obstacle::Linear(Segment::new(DVec2::new(1., 0.), DVec2::new(3., 0.)).unwrap());
+        let m = s.moved(
+            DVec2::new(2., 0.),
+            std::f64::consts::FRAC_PI_2,
+            DVec2::new(0., 1.),
+        );
+        let [a, b] = *match &m {
+            Obstacle::Linear(s) => s.ends(),
+            _ => unreachable!(),
+        };
+        assert!(
+            (a - DVec2::new(2., 0.)).length() < 1e-12 && (b - DVec2::new(2., 2.)).length() < 1e-12
+        );
     }
 }

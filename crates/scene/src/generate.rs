@@ -1,6 +1,9 @@
 //! Seeded random scenarios: the worlds of the paper's Table 3 experiments.
 
-use crate::model::{Kind, ObstacleSpec, Scenario, WorkspaceSpec};
+use crate::model::{
+    DEFAULT_ROUND, DEFAULT_SPEED, DEFAULT_TIME_LIMIT, Kind, MotionSpec, MotionType, ObstacleSpec,
+    RobotSpec, Scenario, WorkspaceSpec,
+};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::TAU;
@@ -17,6 +20,9 @@ pub struct GenParams {
     pub seed: u64,
     /// Side of the square workspace, in metres.
     pub size: f64,
+    /// When set, every obstacle gets a random motion whose speed stays at or below this
+    /// (m/s), and the scenario gets the robot, round and time-limit fields.
+    pub max_obstacle_speed: Option<f64>,
 }
 
 /// Why the parameters cannot be met.
@@ -33,6 +39,8 @@ pub enum GenError {
     BadSize,
     /// No placement without overlap was found (too many obstacles for the workspace).
     Crowded,
+    /// The maximum obstacle speed is negative or not finite.
+    BadSpeed,
 }
 
 impl fmt::Display for GenError {
@@ -47,11 +55,16 @@ impl fmt::Display for GenError {
             ),
             GenError::BadSize => write!(f, "size: must be a positive finite number"),
             GenError::Crowded => write!(f, "obstacles: too many to place without overlap"),
+            GenError::BadSpeed => write!(f, "max-obstacle-speed: must be a non-negative number"),
         }
     }
 }
 
 impl std::error::Error for GenError {}
+
+/// The default fastest obstacle speed of `ppide gen --dynamic`, m/s: half the paper's robot
+/// speed.
+pub const DEFAULT_MAX_OBSTACLE_SPEED: f64 = 1.5;
 
 /// Share of obstacles that are segments, when the vertex budget allows it.
 const SEGMENT_SHARE: f64 = 0.3;
@@ -73,6 +86,7 @@ pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
         vertices: total,
         seed,
         size,
+        ..
     } = *params;
     if total < 2 * n {
         return Err(GenError::TooFewVertices {
@@ -151,7 +165,7 @@ pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
         discs.push((c, r));
         specs.push(spec);
     }
-    Ok(Scenario {
+    let mut scenario = Scenario {
         workspace: WorkspaceSpec {
             min: [0.0, 0.0],
             max: [size, size],
@@ -159,7 +173,78 @@ pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
         start,
         goal,
         obstacles: specs,
-    })
+        robot: None,
+        round: None,
+        time_limit: None,
+    };
+    if let Some(max_speed) = params.max_obstacle_speed {
+        if !(max_speed.is_finite() && max_speed >= 0.0) {
+            return Err(GenError::BadSpeed);
+        }
+        add_motions(&mut rng, &mut scenario, &discs, max_speed);
+    }
+    Ok(scenario)
+}
+
+/// Random motions for a generated scenario (see docs/scenario.md for the mix).
+fn add_motions(rng: &mut ChaCha8Rng, s: &mut Scenario, discs: &[([f64; 2], f64)], max_speed: f64) {
+    let size = s.workspace.max[0];
+    let r3 = |x: f64| round(x);
+    for (spec, &(c, r)) in s.obstacles.iter_mut().zip(discs) {
+        let speed = max_speed * rng.random_range(0.3..1.0);
+        let dir = rng.random_range(0.0..TAU);
+        let vel = [r3(speed * dir.cos()), r3(speed * dir.sin())];
+        let pick = rng.random_range(0.0..1.0);
+        let mut m = MotionSpec::default();
+        if max_speed == 0.0 || pick < 0.15 {
+            m.kind = Some(MotionType::Static);
+        } else if pick < 0.5 {
+            m.kind = Some(MotionType::Linear);
+            m.velocity = Some(vel);
+            m.bounce = Some(true);
+        } else if pick < 0.65 {
+            // Uniformly decelerated: the velocity reverses over two time limits at most, so
+            // the speed never exceeds its start value within the time limit.
+            let k = rng.random_range(0.5..1.0) * 2.0 / DEFAULT_TIME_LIMIT;
+            m.kind = Some(MotionType::Accelerated);
+            m.velocity = Some(vel);
+            // Accelerations are small, so they keep six decimals.
+            let r6 = |x: f64| (x * 1e6).round() / 1e6;
+            m.acceleration = Some([r6(-vel[0] * k), r6(-vel[1] * k)]);
+            m.bounce = Some(true);
+        } else if pick < 0.85 {
+            let radius = rng.random_range(3.0..12.0);
+            let a = rng.random_range(0.0..TAU);
+            m.kind = Some(MotionType::Circular);
+            m.center = Some([r3(c[0] + radius * a.cos()), r3(c[1] + radius * a.sin())]);
+            let w = speed / radius;
+            m.angular_speed = Some(r3(if rng.random_bool(0.5) { w } else { -w }));
+            m.bounce = Some(true);
+        } else {
+            let lo = r + 1.0;
+            let hi = size - r - 1.0;
+            let n = rng.random_range(1..4usize);
+            m.kind = Some(MotionType::Waypoints);
+            m.points = Some(
+                (0..n)
+                    .map(|_| [r3(rng.random_range(lo..hi)), r3(rng.random_range(lo..hi))])
+                    .collect(),
+            );
+            m.speed = Some(r3(speed));
+            m.cyclic = Some(true);
+        }
+        if spec.kind == Kind::Polygon && max_speed > 0.0 && rng.random_bool(0.3) {
+            // Spin so that no vertex moves faster than max_speed from the spin alone.
+            let w = rng.random_range(0.2..1.0) * max_speed / r.max(1e-9);
+            m.spin = Some(r3(if rng.random_bool(0.5) { w } else { -w }));
+        }
+        spec.motion = Some(m);
+    }
+    s.robot = Some(RobotSpec {
+        speed: DEFAULT_SPEED,
+    });
+    s.round = Some(DEFAULT_ROUND);
+    s.time_limit = Some(DEFAULT_TIME_LIMIT);
 }
 
 /// One obstacle with `k` vertices inside the disc (c, r).
@@ -170,6 +255,7 @@ fn shape(rng: &mut ChaCha8Rng, k: usize, c: [f64; 2], r: f64) -> ObstacleSpec {
         return ObstacleSpec {
             kind: Kind::Segment,
             vertices: vec![at(a, r), at(a + std::f64::consts::PI, r)],
+            motion: None,
         };
     }
     // Angles: k sorted draws with a minimum gap, so the polygon is star-shaped and simple.
@@ -194,6 +280,7 @@ fn shape(rng: &mut ChaCha8Rng, k: usize, c: [f64; 2], r: f64) -> ObstacleSpec {
     ObstacleSpec {
         kind: Kind::Polygon,
         vertices,
+        motion: None,
     }
 }
 
@@ -207,7 +294,22 @@ mod tests {
             vertices: v,
             seed,
             size: 100.0,
+            max_obstacle_speed: None,
         }
+    }
+
+    #[test]
+    fn dynamic_scenarios_validate_and_are_deterministic() {
+        let p = GenParams {
+            max_obstacle_speed: Some(1.5),
+            ..params(10, 50, 4)
+        };
+        let a = generate(&p).unwrap();
+        a.validate_dynamic().unwrap();
+        assert!(a.obstacles.iter().all(|o| o.motion.is_some()));
+        assert_eq!(a.to_json(), generate(&p).unwrap().to_json());
+        let back = crate::Scenario::from_json(&a.to_json()).unwrap();
+        assert_eq!(back, a);
     }
 
     #[test]

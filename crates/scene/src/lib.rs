@@ -33,5 +33,8 @@ mod model;
 #[cfg(feature = "proptest")]
 pub mod strategy;
 
-pub use generate::{GenError, GenParams, generate};
-pub use model::{Kind, ObstacleSpec, Problem, Scenario, ScenarioError, WorkspaceSpec};
+pub use generate::{DEFAULT_MAX_OBSTACLE_SPEED, GenError, GenParams, generate};
+pub use model::{
+    DEFAULT_ROUND, DEFAULT_SPEED, DEFAULT_TIME_LIMIT, DynamicProblem, Kind, MotionSpec, MotionType,
+    ObstacleSpec, Problem, RobotSpec, Scenario, ScenarioError, WorkspaceSpec,
+};

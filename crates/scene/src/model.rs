@@ -1,6 +1,7 @@
 //! The scenario file model, its parsing and its validation.
 
 use ppide_geometry::{DVec2, Obstacle, Polygon, Segment, ShapeError, Workspace, World};
+use ppide_motion::{Motion, MovingObstacle, Path};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -30,9 +31,79 @@ pub enum Kind {
 pub struct ObstacleSpec {
     /// Segment or polygon.
     pub kind: Kind,
-    /// The vertices, in order (either orientation for polygons).
+    /// The vertices, in order (either orientation for polygons): the pose at t = 0.
     pub vertices: Vec<[f64; 2]>,
+    /// How it moves (absent: it stands still).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motion: Option<MotionSpec>,
 }
+
+/// The kind of motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MotionType {
+    /// Stands still (the default).
+    Static,
+    /// Constant `velocity`.
+    Linear,
+    /// `velocity` and constant `acceleration`.
+    Accelerated,
+    /// The reference point runs on a circle about `center` at `angular_speed`.
+    Circular,
+    /// A patrol through `points` at `speed`, `cyclic` or not.
+    Waypoints,
+}
+
+/// An obstacle's motion as written in the file; which fields apply depends on `type`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct MotionSpec {
+    /// The kind of motion.
+    #[serde(rename = "type")]
+    pub kind: Option<MotionType>,
+    /// m/s (linear, accelerated).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity: Option<[f64; 2]>,
+    /// m/s² (accelerated).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acceleration: Option<[f64; 2]>,
+    /// Circle centre (circular).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub center: Option<[f64; 2]>,
+    /// rad/s, counter-clockwise positive (circular).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angular_speed: Option<f64>,
+    /// Patrol points (waypoints).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points: Option<Vec<[f64; 2]>>,
+    /// m/s (waypoints).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed: Option<f64>,
+    /// Return to the start and repeat (waypoints; default false).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cyclic: Option<bool>,
+    /// Rotation about the reference point, rad/s (any type).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spin: Option<f64>,
+    /// Reflect off the workspace walls (any type; default false).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bounce: Option<bool>,
+}
+
+/// The robot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotSpec {
+    /// Constant speed v0, m/s.
+    pub speed: f64,
+}
+
+/// The robot speed when the file gives none: the paper's 3 m/s.
+pub const DEFAULT_SPEED: f64 = 3.0;
+/// The round length t0 when the file gives none, seconds.
+pub const DEFAULT_ROUND: f64 = 1.0;
+/// The time limit when the file gives none, seconds.
+pub const DEFAULT_TIME_LIMIT: f64 = 600.0;
 
 /// A scenario file, exactly as written; validation never rewrites it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -46,6 +117,44 @@ pub struct Scenario {
     pub goal: [f64; 2],
     /// The obstacles.
     pub obstacles: Vec<ObstacleSpec>,
+    /// The robot (default: speed 3 m/s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<RobotSpec>,
+    /// The round length t0, seconds (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub round: Option<f64>,
+    /// Simulated time after which a run gives up, seconds (default 600).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_limit: Option<f64>,
+}
+
+/// A validated dynamic scenario: moving obstacles and the robot's parameters.
+#[derive(Debug, Clone)]
+pub struct DynamicProblem {
+    /// The workspace.
+    pub workspace: Workspace,
+    /// The obstacles with their motions, in file order.
+    pub obstacles: Vec<MovingObstacle>,
+    /// The start p.
+    pub start: DVec2,
+    /// The goal q.
+    pub goal: DVec2,
+    /// The robot's speed v0, m/s.
+    pub speed: f64,
+    /// The round length t0, s.
+    pub round: f64,
+    /// The time limit, s.
+    pub time_limit: f64,
+}
+
+impl DynamicProblem {
+    /// The world at time t.
+    pub fn world_at(&self, t: f64) -> World {
+        World::new(
+            self.workspace,
+            self.obstacles.iter().map(|o| o.at(t)).collect(),
+        )
+    }
 }
 
 /// A validated scenario: what planners take.
@@ -95,6 +204,13 @@ pub enum ScenarioError {
         /// "start" or "goal".
         field: &'static str,
     },
+    /// A motion, robot or timing field is missing, irrelevant or out of range.
+    Field {
+        /// The field path, such as `obstacles[2].motion.velocity`.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
     /// The start or goal lies strictly inside an obstacle.
     InsideObstacle {
         /// "start" or "goal".
@@ -118,6 +234,7 @@ impl fmt::Display for ScenarioError {
                 "obstacles[{index}]: a segment has exactly 2 vertices, got {got}"
             ),
             ScenarioError::NonFinite { field } => write!(f, "{field}: not a finite point"),
+            ScenarioError::Field { path, message } => write!(f, "{path}: {message}"),
             ScenarioError::OutsideWorkspace { field } => {
                 write!(f, "{field}: outside the workspace")
             }
@@ -156,6 +273,57 @@ impl Scenario {
             .enumerate()
             .map(|(index, o)| o.build().map_err(|e| e.at(index)))
             .collect()
+    }
+
+    /// Validates everything, motions included, and builds the dynamic problem.
+    pub fn validate_dynamic(&self) -> Result<DynamicProblem, ScenarioError> {
+        let problem = self.validate()?;
+        let positive = |path: &str, v: Option<f64>, default: f64| -> Result<f64, ScenarioError> {
+            match v {
+                None => Ok(default),
+                Some(x) if x.is_finite() && x > 0.0 => Ok(x),
+                Some(_) => Err(ScenarioError::Field {
+                    path: path.into(),
+                    message: "must be a positive finite number".into(),
+                }),
+            }
+        };
+        let speed = positive(
+            "robot.speed",
+            self.robot.as_ref().map(|r| r.speed),
+            DEFAULT_SPEED,
+        )?;
+        let round = positive("round", self.round, DEFAULT_ROUND)?;
+        let time_limit = positive("time_limit", self.time_limit, DEFAULT_TIME_LIMIT)?;
+        let ws = *problem.world.workspace();
+        let obstacles = self
+            .obstacles
+            .iter()
+            .zip(problem.world.obstacles())
+            .enumerate()
+            .map(|(i, (spec, shape))| {
+                let motion = match &spec.motion {
+                    None => Motion::new(Path::Static),
+                    Some(m) => m.build(&format!("obstacles[{i}].motion"))?,
+                };
+                let plain = MovingObstacle::new(shape.clone(), motion.clone());
+                let bounce = spec.motion.as_ref().and_then(|m| m.bounce).unwrap_or(false);
+                Ok(if bounce {
+                    MovingObstacle::new(shape.clone(), motion.with_bounce(&ws, plain.reach()))
+                } else {
+                    plain
+                })
+            })
+            .collect::<Result<Vec<_>, ScenarioError>>()?;
+        Ok(DynamicProblem {
+            workspace: ws,
+            obstacles,
+            start: problem.start,
+            goal: problem.goal,
+            speed,
+            round,
+            time_limit,
+        })
     }
 
     /// Validates everything and builds the planning problem.
@@ -201,6 +369,114 @@ impl ObstacleSpec {
                 .map(Obstacle::Planar)
                 .map_err(SpecError::Shape),
         }
+    }
+}
+
+impl MotionSpec {
+    /// Builds the motion, naming `at.field` in every error.
+    fn build(&self, at: &str) -> Result<Motion, ScenarioError> {
+        let err = |field: &str, message: &str| ScenarioError::Field {
+            path: format!("{at}.{field}"),
+            message: message.into(),
+        };
+        let kind = self.kind.ok_or_else(|| err("type", "missing"))?;
+        let point = |field: &str, v: Option<[f64; 2]>| -> Result<DVec2, ScenarioError> {
+            let p = v.ok_or_else(|| err(field, &format!("required by type {}", name(kind))))?;
+            let d = DVec2::new(p[0], p[1]);
+            if d.is_finite() {
+                Ok(d)
+            } else {
+                Err(err(field, "not a finite point"))
+            }
+        };
+        let number = |field: &str, v: Option<f64>| -> Result<f64, ScenarioError> {
+            let x = v.ok_or_else(|| err(field, &format!("required by type {}", name(kind))))?;
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(err(field, "not a finite number"))
+            }
+        };
+        // Fields the type does not use are refused rather than silently ignored.
+        let used: &[&str] = match kind {
+            MotionType::Static => &[],
+            MotionType::Linear => &["velocity"],
+            MotionType::Accelerated => &["velocity", "acceleration"],
+            MotionType::Circular => &["center", "angular_speed"],
+            MotionType::Waypoints => &["points", "speed", "cyclic"],
+        };
+        let present = [
+            ("velocity", self.velocity.is_some()),
+            ("acceleration", self.acceleration.is_some()),
+            ("center", self.center.is_some()),
+            ("angular_speed", self.angular_speed.is_some()),
+            ("points", self.points.is_some()),
+            ("speed", self.speed.is_some()),
+            ("cyclic", self.cyclic.is_some()),
+        ];
+        if let Some((field, _)) = present.iter().find(|(f, p)| *p && !used.contains(f)) {
+            return Err(err(field, &format!("not used by type {}", name(kind))));
+        }
+        let path = match kind {
+            MotionType::Static => Path::Static,
+            MotionType::Linear => Path::Linear {
+                velocity: point("velocity", self.velocity)?,
+            },
+            MotionType::Accelerated => Path::Accelerated {
+                velocity: point("velocity", self.velocity)?,
+                acceleration: point("acceleration", self.acceleration)?,
+            },
+            MotionType::Circular => Path::Circular {
+                center: point("center", self.center)?,
+                angular_speed: number("angular_speed", self.angular_speed)?,
+            },
+            MotionType::Waypoints => {
+                let raw = self
+                    .points
+                    .as_ref()
+                    .ok_or_else(|| err("points", "required by type waypoints"))?;
+                if raw.is_empty() {
+                    return Err(err("points", "needs at least one point"));
+                }
+                let points = raw
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| {
+                        let d = DVec2::new(p[0], p[1]);
+                        if d.is_finite() {
+                            Ok(d)
+                        } else {
+                            Err(err(&format!("points[{k}]"), "not a finite point"))
+                        }
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                let speed = number("speed", self.speed)?;
+                if speed <= 0.0 {
+                    return Err(err("speed", "must be positive"));
+                }
+                Path::Waypoints {
+                    points,
+                    speed,
+                    cyclic: self.cyclic.unwrap_or(false),
+                }
+            }
+        };
+        let spin = match self.spin {
+            None => 0.0,
+            Some(w) if w.is_finite() => w,
+            Some(_) => return Err(err("spin", "not a finite number")),
+        };
+        Ok(Motion::new(path).with_spin(spin))
+    }
+}
+
+fn name(kind: MotionType) -> &'static str {
+    match kind {
+        MotionType::Static => "static",
+        MotionType::Linear => "linear",
+        MotionType::Accelerated => "accelerated",
+        MotionType::Circular => "circular",
+        MotionType::Waypoints => "waypoints",
     }
 }
 
@@ -309,6 +585,54 @@ mod tests {
     #[test]
     fn empty_workspace_is_refused() {
         assert!(err(&BASE.replace("[10, 10]", "[0, 10]")).starts_with("workspace:"));
+    }
+
+    fn dyn_err(text: &str) -> String {
+        match Scenario::from_json(text).and_then(|s| s.validate_dynamic().map(|_| ())) {
+            Ok(()) => "ok".into(),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    #[test]
+    fn motions_validate_with_field_paths() {
+        let with = |m: &str| BASE.replace(r#"[4, 6]]}"#, &format!(r#"[4, 6]], "motion": {m}}}"#));
+        assert_eq!(
+            dyn_err(&with(
+                r#"{"type": "linear", "velocity": [1, 0], "bounce": true}"#
+            )),
+            "ok"
+        );
+        assert_eq!(
+            dyn_err(&with(r#"{"type": "linear"}"#)),
+            "obstacles[0].motion.velocity: required by type linear"
+        );
+        assert_eq!(
+            dyn_err(&with(
+                r#"{"type": "circular", "center": [0, 0], "angular_speed": 1, "velocity": [1, 0]}"#
+            )),
+            "obstacles[0].motion.velocity: not used by type circular"
+        );
+        assert_eq!(
+            dyn_err(&with(r#"{"type": "waypoints", "points": [], "speed": 1}"#)),
+            "obstacles[0].motion.points: needs at least one point"
+        );
+        assert!(
+            dyn_err(&with(r#"{"type": "teleport"}"#))
+                .starts_with("obstacles[0].motion.type: unknown variant")
+        );
+        assert!(
+            dyn_err(&with(r#"{"type": "static", "colour": 1}"#))
+                .starts_with("obstacles[0].motion.colour: unknown field")
+        );
+        assert_eq!(
+            dyn_err(&BASE.replace(r#""goal""#, r#""round": 0, "goal""#)),
+            "round: must be a positive finite number"
+        );
+        assert_eq!(
+            dyn_err(&BASE.replace(r#""goal""#, r#""robot": {"speed": -1}, "goal""#)),
+            "robot.speed: must be a positive finite number"
+        );
     }
 
     #[test]

@@ -14,6 +14,7 @@ fn bench_search(c: &mut Criterion) {
             vertices: v,
             seed: 1,
             size: 100.0,
+            max_obstacle_speed: None,
         })
         .unwrap()
         .validate()

@@ -1,0 +1,397 @@
+//! Rigid obstacle motion for ppide: where an obstacle is at time t.
+//!
+//! A [`Motion`] moves an obstacle's reference point (a polygon's centroid, a segment's
+//! midpoint) along a continuous trajectory and optionally spins the shape about it; a
+//! [`MovingObstacle`] pairs it with the shape at t = 0 and gives the obstacle at any time.
+//! Every pose is a closed form, so ground truth never drifts.
+//!
+//! ```
+//! use ppide_geometry::{DVec2, Obstacle, Segment};
+//! use ppide_motion::{Motion, MovingObstacle, Path};
+//!
+//! let wall = Obstacle::Linear(Segment::new(DVec2::new(0.0, 0.0), DVec2::new(0.0, 2.0)).unwrap());
+//! let m = MovingObstacle::new(wall, Motion::new(Path::Linear { velocity: DVec2::new(1.0, 0.0) }));
+//! assert_eq!(m.pose(2.0).position, DVec2::new(2.0, 1.0));
+//! assert_eq!(m.at(2.0).vertices()[1], DVec2::new(2.0, 2.0));
+//! ```
+//!
+//! Depends only on ppide-geometry; no IO.
+
+use ppide_geometry::{DVec2, Obstacle, Workspace};
+
+/// The trajectory of the reference point.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Path {
+    /// Stands still.
+    Static,
+    /// Constant velocity (m/s).
+    Linear {
+        /// Velocity.
+        velocity: DVec2,
+    },
+    /// Constant acceleration: p(t) = p0 + v t + a t² / 2 (the paper's uniformly decelerated
+    /// motion has a opposite to v).
+    Accelerated {
+        /// Initial velocity.
+        velocity: DVec2,
+        /// Acceleration.
+        acceleration: DVec2,
+    },
+    /// Uniform circular motion about `center`, through the t = 0 position, counter-clockwise
+    /// for positive `angular_speed` (rad/s).
+    Circular {
+        /// Centre of the circle.
+        center: DVec2,
+        /// rad/s.
+        angular_speed: f64,
+    },
+    /// A patrol: from the t = 0 position through `points` in order at `speed`; when `cyclic`,
+    /// back to the start and around again, otherwise it stops at the last point.
+    Waypoints {
+        /// The points to visit.
+        points: Vec<DVec2>,
+        /// m/s, positive.
+        speed: f64,
+        /// Repeat forever.
+        cyclic: bool,
+    },
+}
+
+/// A pose: where the reference point is, and how far the shape has turned (rad, unwrapped).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    /// The reference point.
+    pub position: DVec2,
+    /// Rotation since t = 0, counter-clockwise, not wrapped to (-π, π].
+    pub heading: f64,
+}
+
+/// A reference-point path with optional spin and bouncing off the workspace walls.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Motion {
+    /// The trajectory.
+    pub path: Path,
+    /// Rotation about the reference point, rad/s.
+    pub spin: f64,
+    /// When set: the reference point's coordinates are folded into these ranges (per axis)
+    /// so the shape reflects off the workspace walls. See [`Motion::with_bounce`].
+    bounce: Option<(DVec2, DVec2)>,
+}
+
+impl Motion {
+    /// A motion along `path` without spin or bounce.
+    pub fn new(path: Path) -> Motion {
+        Motion {
+            path,
+            spin: 0.0,
+            bounce: None,
+        }
+    }
+
+    /// Adds spin (rad/s).
+    pub fn with_spin(mut self, spin: f64) -> Motion {
+        self.spin = spin;
+        self
+    }
+
+    /// Reflects the obstacle off the walls of `ws`: the reference point is kept at least
+    /// `reach` (the largest distance from it to a vertex, so any rotation fits) inside each
+    /// wall, by mirroring its free trajectory at the walls. If the obstacle is wider than the
+    /// workspace on an axis, that axis is not folded.
+    pub fn with_bounce(mut self, ws: &Workspace, reach: f64) -> Motion {
+        let lo = ws.min() + DVec2::splat(reach);
+        let hi = ws.max() - DVec2::splat(reach);
+        self.bounce = Some((lo, hi));
+        self
+    }
+
+    /// Whether the reference point moves with constant velocity and the shape does not turn:
+    /// then an obstacle's motion relative to a robot moving straight is straight too, and the
+    /// collision judge can be exact.
+    pub fn is_uniform_translation(&self) -> bool {
+        self.spin == 0.0
+            && self.bounce.is_none()
+            && matches!(self.path, Path::Static | Path::Linear { .. })
+    }
+
+    /// The free (unfolded) reference-point position at time t, relative to its start `p0`.
+    fn free_position(&self, p0: DVec2, t: f64) -> DVec2 {
+        match &self.path {
+            Path::Static => p0,
+            Path::Linear { velocity } => p0 + *velocity * t,
+            Path::Accelerated {
+                velocity,
+                acceleration,
+            } => p0 + *velocity * t + *acceleration * (0.5 * t * t),
+            Path::Circular {
+                center,
+                angular_speed,
+            } => {
+                let (s, c) = (angular_speed * t).sin_cos();
+                let d = p0 - *center;
+                *center + DVec2::new(c * d.x - s * d.y, s * d.x + c * d.y)
+            }
+            Path::Waypoints {
+                points,
+                speed,
+                cyclic,
+            } => {
+                let mut legs: Vec<(DVec2, DVec2)> = Vec::with_capacity(points.len() + 1);
+                let mut prev = p0;
+                for &p in points {
+                    legs.push((prev, p));
+                    prev = p;
+                }
+                if *cyclic {
+                    legs.push((prev, p0));
+                }
+                let total: f64 = legs.iter().map(|(a, b)| a.distance(*b)).sum();
+                if total <= 0.0 || *speed <= 0.0 {
+                    return p0;
+                }
+                let mut s = speed * t.max(0.0);
+                if *cyclic {
+                    s %= total;
+                } else if s >= total {
+                    return prev;
+                }
+                for (a, b) in legs {
+                    let len = a.distance(b);
+                    if s <= len {
+                        return if len > 0.0 { a.lerp(b, s / len) } else { a };
+                    }
+                    s -= len;
+                }
+                prev
+            }
+        }
+    }
+
+    /// The pose at time t of a reference point that starts at `p0`.
+    pub fn pose(&self, p0: DVec2, t: f64) -> Pose {
+        let mut position = self.free_position(p0, t);
+        if let Some((lo, hi)) = self.bounce {
+            position = DVec2::new(fold(position.x, lo.x, hi.x), fold(position.y, lo.y, hi.y));
+        }
+        Pose {
+            position,
+            heading: self.spin * t,
+        }
+    }
+
+    /// An upper bound on the reference point's speed over [t0, t1].
+    pub fn max_speed(&self, p0: DVec2, t0: f64, t1: f64) -> f64 {
+        match &self.path {
+            Path::Static => 0.0,
+            Path::Linear { velocity } => velocity.length(),
+            Path::Accelerated {
+                velocity,
+                acceleration,
+            } => (*velocity + *acceleration * t0)
+                .length()
+                .max((*velocity + *acceleration * t1).length()),
+            Path::Circular {
+                center,
+                angular_speed,
+            } => angular_speed.abs() * p0.distance(*center),
+            Path::Waypoints { speed, .. } => speed.abs(),
+        }
+    }
+}
+
+/// Mirrors x into [lo, hi] as a ball bouncing between two walls would be.
+fn fold(x: f64, lo: f64, hi: f64) -> f64 {
+    let len = hi - lo;
+    if len.is_nan() || len <= 0.0 {
+        return x;
+    }
+    let u = (x - lo).rem_euclid(2.0 * len);
+    lo + if u <= len { u } else { 2.0 * len - u }
+}
+
+/// An obstacle and its motion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MovingObstacle {
+    base: Obstacle,
+    origin: DVec2,
+    reach: f64,
+    /// The motion.
+    pub motion: Motion,
+}
+
+impl MovingObstacle {
+    /// An obstacle whose shape at t = 0 is `base`.
+    pub fn new(base: Obstacle, motion: Motion) -> MovingObstacle {
+        let origin = base.reference_point();
+        let reach = base
+            .vertices()
+            .iter()
+            .map(|v| v.distance(origin))
+            .fold(0.0, f64::max);
+        MovingObstacle {
+            base,
+            origin,
+            reach,
+            motion,
+        }
+    }
+
+    /// The shape at t = 0.
+    pub fn base(&self) -> &Obstacle {
+        &self.base
+    }
+
+    /// The largest distance from the reference point to a vertex.
+    pub fn reach(&self) -> f64 {
+        self.reach
+    }
+
+    /// The pose at time t.
+    pub fn pose(&self, t: f64) -> Pose {
+        self.motion.pose(self.origin, t)
+    }
+
+    /// The obstacle at a given pose.
+    pub fn at_pose(&self, pose: Pose) -> Obstacle {
+        self.base
+            .moved(self.origin, pose.heading, pose.position - self.origin)
+    }
+
+    /// The obstacle at time t.
+    pub fn at(&self, t: f64) -> Obstacle {
+        self.at_pose(self.pose(t))
+    }
+
+    /// An upper bound on the speed of any point of the obstacle over [t0, t1].
+    pub fn max_vertex_speed(&self, t0: f64, t1: f64) -> f64 {
+        self.motion.max_speed(self.origin, t0, t1) + self.motion.spin.abs() * self.reach
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ppide_geometry::{Polygon, Segment};
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+    fn square() -> Obstacle {
+        Obstacle::Planar(Polygon::new(vec![v(0., 0.), v(2., 0.), v(2., 2.), v(0., 2.)]).unwrap())
+    }
+    fn close(a: DVec2, b: DVec2) {
+        assert!((a - b).length() < 1e-9, "{a} != {b}");
+    }
+
+    #[test]
+    fn linear_and_accelerated_match_their_closed_forms() {
+        let m = MovingObstacle::new(
+            square(),
+            Motion::new(Path::Linear {
+                velocity: v(0.5, -1.),
+            }),
+        );
+        close(m.pose(4.0).position, v(1. + 2., 1. - 4.));
+        let m = MovingObstacle::new(
+            square(),
+            Motion::new(Path::Accelerated {
+                velocity: v(2., 0.),
+                acceleration: v(-0.2, 0.),
+            }),
+        );
+        for t in [0.0, 1.0, 3.5, 10.0] {
+            close(m.pose(t).position, v(1. + 2. * t - 0.1 * t * t, 1.));
+        }
+    }
+
+    #[test]
+    fn circular_runs_counter_clockwise_through_the_start() {
+        let m = MovingObstacle::new(
+            square(),
+            Motion::new(Path::Circular {
+                center: v(1., -2.),
+                angular_speed: std::f64::consts::FRAC_PI_2,
+            }),
+        );
+        close(m.pose(0.0).position, v(1., 1.));
+        close(m.pose(1.0).position, v(-2., -2.));
+        close(m.pose(4.0).position, v(1., 1.));
+        // The shape translates: its vertices keep their offsets from the centroid.
+        close(m.at(1.0).vertices()[0], v(-3., -3.));
+    }
+
+    #[test]
+    fn waypoints_patrol_and_stop() {
+        let path = |cyclic| Path::Waypoints {
+            points: vec![v(5., 1.), v(5., 5.)],
+            speed: 2.0,
+            cyclic,
+        };
+        let m = MovingObstacle::new(square(), Motion::new(path(false)));
+        close(m.pose(1.0).position, v(3., 1.));
+        close(m.pose(3.0).position, v(5., 3.));
+        close(m.pose(100.0).position, v(5., 5.));
+        let m = MovingObstacle::new(square(), Motion::new(path(true)));
+        // Loop: 4 + 4 + sqrt(32) metres.
+        let lap = (8.0 + 32f64.sqrt()) / 2.0;
+        close(m.pose(lap + 1.0).position, v(3., 1.));
+    }
+
+    #[test]
+    fn spin_turns_about_the_reference_point() {
+        let m = MovingObstacle::new(
+            square(),
+            Motion::new(Path::Static).with_spin(std::f64::consts::PI),
+        );
+        assert_eq!(m.pose(0.5).heading, std::f64::consts::FRAC_PI_2);
+        close(m.at(0.5).vertices()[0], v(2., 0.));
+        close(m.at(1.0).vertices()[0], v(2., 2.));
+    }
+
+    #[test]
+    fn bounce_reflects_off_the_walls() {
+        let ws = Workspace::new(v(0., 0.), v(10., 10.)).unwrap();
+        let seg = Obstacle::Linear(Segment::new(v(4., 5.), v(6., 5.)).unwrap());
+        let m = MovingObstacle::new(
+            seg,
+            Motion::new(Path::Linear {
+                velocity: v(1., 0.),
+            }),
+        );
+        let reach = m.reach();
+        let m = MovingObstacle::new(
+            m.base().clone(),
+            Motion::new(Path::Linear {
+                velocity: v(1., 0.),
+            })
+            .with_bounce(&ws, reach),
+        );
+        // The midpoint may range over [1, 9]: at t = 4 it hits x = 9, at t = 6 it is back at 7.
+        close(m.pose(4.0).position, v(9., 5.));
+        close(m.pose(6.0).position, v(7., 5.));
+        close(m.pose(4.0 + 16.0).position, v(9., 5.));
+        for t in 0..40 {
+            let o = m.at(t as f64 * 0.7);
+            assert!(o.vertices().iter().all(|p| ws.contains(*p)));
+        }
+    }
+
+    #[test]
+    fn vertex_speed_bound_covers_spin() {
+        let m = MovingObstacle::new(
+            square(),
+            Motion::new(Path::Linear {
+                velocity: v(3., 4.),
+            })
+            .with_spin(2.0),
+        );
+        let bound = m.max_vertex_speed(0.0, 1.0);
+        let dt = 1e-4;
+        for k in 0..100 {
+            let t = k as f64 * 0.01;
+            for (a, b) in m.at(t).vertices().iter().zip(m.at(t + dt).vertices()) {
+                assert!(a.distance(*b) / dt <= bound + 1e-6);
+            }
+        }
+    }
+}
