@@ -323,3 +323,146 @@ fn predict_bad_history_is_exit_code_2() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).starts_with("error: history: needs at least 6"));
 }
+
+#[test]
+fn simulate_a_generated_dynamic_scene_with_a_trace() {
+    let generated = ppide(
+        &[
+            "gen",
+            "--obstacles",
+            "5",
+            "--vertices",
+            "20",
+            "--seed",
+            "2",
+            "--dynamic",
+        ],
+        None,
+    );
+    assert!(generated.status.success(), "{}", stderr(&generated));
+    let scene = stdout(&generated);
+    let v: serde_json::Value = serde_json::from_str(&scene).unwrap();
+    assert!(v["obstacles"][0]["motion"]["type"].is_string());
+    assert_eq!(v["robot"]["speed"], 3.0);
+    let dir = std::env::temp_dir().join(format!("ppide-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let trace = dir.join("trace.json");
+    let o = ppide(
+        &[
+            "simulate",
+            "-",
+            "--predictor",
+            "ar",
+            "--trace",
+            trace.to_str().unwrap(),
+        ],
+        Some(&scene),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    for key in [
+        "reached",
+        "collisions",
+        "rounds",
+        "travel_time",
+        "length",
+        "ratio",
+        "plan_micros",
+        "plan_micros_median",
+        "predict_micros",
+        "optimum_ratio",
+    ] {
+        assert!(!r[key].is_null(), "{key} missing in {r}");
+    }
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&trace).unwrap()).unwrap();
+    assert_eq!(
+        t["rounds"].as_array().unwrap().len() as u64,
+        r["rounds"].as_u64().unwrap()
+    );
+    // Same input, same output but for the compute times.
+    let again = ppide(&["simulate", "-", "--predictor", "ar"], Some(&scene));
+    let mut a: serde_json::Value = serde_json::from_str(&stdout(&again)).unwrap();
+    let mut b = r.clone();
+    for k in ["plan_micros", "plan_micros_median", "predict_micros"] {
+        a[k] = serde_json::Value::Null;
+        b[k] = serde_json::Value::Null;
+    }
+    assert_eq!(a, b);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn simulate_names_a_bad_motion_field() {
+    let bad = SCENE.replace(
+        r#"[[40.0, 20.0], [40.0, 60.0]]}"#,
+        r#"[[40.0, 20.0], [40.0, 60.0]], "motion": {"type": "circular", "center": [1, 1]}}"#,
+    );
+    let o = ppide(&["simulate", "-"], Some(&bad));
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        stderr(&o),
+        "error: obstacles[0].motion.angular_speed: required by type circular\n"
+    );
+}
+
+#[test]
+fn bench_summarises_and_prints_jsonl() {
+    let o = ppide(
+        &[
+            "bench",
+            "--sims",
+            "3",
+            "--obstacles",
+            "4",
+            "--vertices",
+            "14",
+            "--predictor",
+            "cv",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("ppide") && out.contains("astar"), "{out}");
+    let o = ppide(
+        &[
+            "bench",
+            "--sims",
+            "3",
+            "--obstacles",
+            "4",
+            "--vertices",
+            "14",
+            "--planner",
+            "ppide",
+            "--jsonl",
+            "--predictor",
+            "oracle",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 3);
+    assert_eq!(lines[0]["seed"], 1);
+    assert_eq!(lines[2]["seed"], 3);
+    assert_eq!(lines[0]["predictor"], "oracle");
+    let o = ppide(
+        &[
+            "bench",
+            "--sims",
+            "2",
+            "--obstacles",
+            "4",
+            "--vertices",
+            "3",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).starts_with("error: vertices:"));
+}

@@ -1,7 +1,9 @@
 //! Repository chores, run as `cargo xtask <task>` (an alias in .cargo/config.toml).
 //!
-//! - `cargo xtask tables [--check]`: regenerate docs/tables.md (the paper's tables with our
-//!   figures beside them); `--check` fails when the committed file is stale.
+//! - `cargo xtask tables [--quick | --check]`: regenerate docs/tables.md (the paper's tables
+//!   with our figures beside them; about ten minutes, for the BP rows of Table 3); `--quick`
+//!   regenerates only the fast sections and keeps the full Table 3; `--check` fails when the
+//!   fast sections are stale.
 //! - `cargo xtask proptest [--cases N]`: the property tests of reach and the planners with many
 //!   cases (default 20000), in release mode.
 //! - `cargo xtask static-stats [--sims N] [--seed S]`: the paper's search against the exact
@@ -13,7 +15,7 @@ use std::process::{Command, ExitCode};
 
 fn usage() -> ExitCode {
     eprintln!(
-        "usage: cargo xtask tables [--check] | proptest [--cases N] | static-stats [--sims N] [--seed S]"
+        "usage: cargo xtask tables [--quick|--check] | proptest [--cases N] | static-stats [--sims N] [--seed S]"
     );
     ExitCode::from(2)
 }
@@ -130,15 +132,26 @@ fn static_stats(args: &[String]) -> ExitCode {
 }
 
 fn tables(args: &[String]) -> ExitCode {
-    let check = match args {
-        [] => false,
-        [flag] if flag == "--check" => true,
+    let (check, quick) = match args {
+        [] => (false, false),
+        [flag] if flag == "--check" => (true, true),
+        [flag] if flag == "--quick" => (false, true),
         _ => return usage(),
     };
     let path = xtask::workspace_root().join(xtask::TABLES_PATH);
-    let fresh = xtask::tables_markdown();
+    let current = std::fs::read_to_string(&path).unwrap_or_default();
+    let fresh = if quick {
+        xtask::tables_markdown_keeping_full(&current)
+    } else {
+        let clock = std::time::Instant::now();
+        let full = xtask::table3::full_markdown(&|msg| eprintln!("xtask: {msg}"));
+        eprintln!(
+            "xtask: full tables took {:.0} s",
+            clock.elapsed().as_secs_f64()
+        );
+        xtask::assemble(&xtask::quick_markdown(), &full)
+    };
     if check {
-        let current = std::fs::read_to_string(&path).unwrap_or_default();
         if current != fresh {
             eprintln!(
                 "{} is stale: run `cargo xtask tables` and commit",

@@ -23,3 +23,10 @@ pub const TABLE2_RBF: [PaperRow; 6] = [
     (10, 5.5893, 0.1107, -9.8923, 0.1077, 0.1558),
     (11, 6.2844, 0.0156, -12.2251, 0.1251, 0.0785),
 ];
+
+/// Table 3, the paper's "Comparison of PPIDE algorithm and A* algorithm" (500 random
+/// simulations each): (obstacles, vertices, PPIDE time cost s, PPIDE R, A* time cost s, A* R).
+pub const TABLE3: [(usize, usize, f64, f64, f64, f64); 2] = [
+    (10, 50, 44.6, 1.136, 89.7, 1.432),
+    (50, 250, 123.8, 1.345, 201.5, 1.896),
+];

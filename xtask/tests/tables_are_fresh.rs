@@ -4,7 +4,7 @@
 fn docs_tables_md_is_up_to_date() {
     let path = xtask::workspace_root().join(xtask::TABLES_PATH);
     let current = std::fs::read_to_string(&path).unwrap_or_default();
-    let fresh = xtask::tables_markdown();
+    let fresh = xtask::tables_markdown_keeping_full(&current);
     assert!(
         current == fresh,
         "{} is stale: run `cargo xtask tables` and commit",

@@ -274,7 +274,7 @@ impl PartialOrd for Open {
 }
 
 /// Grid A* as a static planner.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct GridAstar {
     /// Cell side in metres; `None`: the workspace's longer side / [`DEFAULT_CELLS`].
     pub cell: Option<f64>,
@@ -313,7 +313,7 @@ impl Planner for GridAstar {
             .ok_or(PlanError::NoPath)?;
         let mut path = vec![start];
         // Interior cells only: the start and goal cells are represented by the points.
-        for &(i, j) in &cells[1..cells.len().saturating_sub(1)] {
+        for &(i, j) in cells.get(1..cells.len() - 1).unwrap_or(&[]) {
             path.push(grid.center(i, j));
         }
         path.push(goal);

@@ -161,3 +161,17 @@ fn astar_plans_round_a_wall_and_reports_no_path() {
         Err(PlanError::NoPath)
     );
 }
+
+#[test]
+fn start_and_goal_in_the_same_cell() {
+    let ws = Workspace::new(v(0., 0.), v(100., 100.)).unwrap();
+    let world = World::new(ws, vec![]);
+    let plan = GridAstar::default()
+        .plan(&world, v(10.1, 10.1), v(10.3, 10.2))
+        .unwrap();
+    assert_eq!(plan.path, vec![v(10.1, 10.1), v(10.3, 10.2)]);
+    let same = GridAstar::default()
+        .plan(&world, v(10.1, 10.1), v(10.1, 10.1))
+        .unwrap();
+    assert_eq!(same.path, vec![v(10.1, 10.1)]);
+}

@@ -9,6 +9,7 @@
 //! | 1 | no path exists (`error: no path`) |
 //! | 2 | bad input: usage, unreadable file, malformed JSON, invalid scenario |
 
+mod dynamic;
 mod plan;
 mod predict;
 
@@ -32,6 +33,10 @@ enum Command {
     Plan(plan::PlanArgs),
     /// Predict the next values of a series with one of the motion predictors.
     Predict(predict::PredictArgs),
+    /// Run PPIDE (or A*) round by round through a scenario with moving obstacles.
+    Simulate(dynamic::SimulateArgs),
+    /// Run many random dynamic scenarios and summarise them (the paper's Table 3).
+    Bench(dynamic::BenchArgs),
 }
 
 /// An error for the user: one line, and the exit code it maps to.
@@ -59,6 +64,8 @@ fn main() -> ExitCode {
         Some(Command::Gen(args)) => plan::generate_cmd(&args),
         Some(Command::Plan(args)) => plan::plan(&args),
         Some(Command::Predict(args)) => predict::predict(&args),
+        Some(Command::Simulate(args)) => dynamic::simulate(&args),
+        Some(Command::Bench(args)) => dynamic::bench(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

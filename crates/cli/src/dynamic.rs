@@ -1,0 +1,265 @@
+//! `ppide simulate` and `ppide bench`.
+
+use crate::Failure;
+use crate::plan::load;
+use crate::predict::PredictorName;
+use clap::{Args, ValueEnum};
+use ppide_astar::GridAstar;
+use ppide_planner::bench::{SETUP, Setup, batch, summarize};
+use ppide_planner::{Forecast, PlannerChoice, Safety, SimConfig, run};
+use ppide_predict::Settings;
+use std::io::IsTerminal;
+
+/// The round planner.
+#[derive(Clone, Copy, ValueEnum, PartialEq, Eq)]
+pub enum DynPlanner {
+    /// The paper's search, every round.
+    Ppide,
+    /// Grid A*, every round.
+    Astar,
+}
+
+/// Predictors, the oracle included.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum ForecastName {
+    /// The paper's BP network.
+    Bp,
+    /// The paper's RBF network.
+    Rbf,
+    /// AR(2) least squares.
+    Ar,
+    /// Constant velocity.
+    Cv,
+    /// Constant acceleration.
+    Ca,
+    /// Standing still.
+    Last,
+    /// The true future pose.
+    Oracle,
+}
+
+impl ForecastName {
+    fn forecast(self) -> Forecast {
+        let named = |p: PredictorName| Forecast::Predictor(p.kind(), Settings::default());
+        match self {
+            ForecastName::Bp => named(PredictorName::Bp),
+            ForecastName::Rbf => named(PredictorName::Rbf),
+            ForecastName::Ar => named(PredictorName::Ar),
+            ForecastName::Cv => named(PredictorName::Cv),
+            ForecastName::Ca => named(PredictorName::Ca),
+            ForecastName::Last => named(PredictorName::Last),
+            ForecastName::Oracle => Forecast::Oracle,
+        }
+    }
+}
+
+/// The safety mode.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum SafetyName {
+    /// Plan against the predicted poses (the paper).
+    Snapshot,
+    /// Plan against the regions swept from the sensed to the predicted poses.
+    Swept,
+}
+
+/// Options shared by simulate and bench.
+#[derive(Args)]
+pub struct LoopArgs {
+    /// The predictor.
+    #[arg(long, value_enum, default_value_t = ForecastName::Bp)]
+    predictor: ForecastName,
+    /// The safety mode.
+    #[arg(long, value_enum, default_value_t = SafetyName::Swept)]
+    safety: SafetyName,
+    /// Smooth PPIDE's path every round.
+    #[arg(long)]
+    smooth: bool,
+    /// A* cell size in metres (default: the workspace's longer side / 200).
+    #[arg(long)]
+    cell: Option<f64>,
+}
+
+impl LoopArgs {
+    fn config(&self, planner: DynPlanner) -> Result<SimConfig, Failure> {
+        if let Some(c) = self.cell
+            && !(c.is_finite() && c > 0.0)
+        {
+            return Err(Failure::input("cell: must be a positive number"));
+        }
+        Ok(SimConfig {
+            planner: match planner {
+                DynPlanner::Ppide => PlannerChoice::Ppide {
+                    smooth: self.smooth,
+                },
+                DynPlanner::Astar => PlannerChoice::Astar(GridAstar {
+                    cell: self.cell,
+                    shortcut: false,
+                }),
+            },
+            forecast: self.predictor.forecast(),
+            safety: match self.safety {
+                SafetyName::Snapshot => Safety::Snapshot,
+                SafetyName::Swept => Safety::Swept,
+            },
+        })
+    }
+}
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Scenario file, or `-` for stdin.
+    file: String,
+    /// The round planner.
+    #[arg(long, value_enum, default_value_t = DynPlanner::Ppide)]
+    planner: DynPlanner,
+    #[command(flatten)]
+    common: LoopArgs,
+    /// Write every round (robot, true and predicted obstacles, the plan) to this JSON file.
+    #[arg(long)]
+    trace: Option<String>,
+}
+
+pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
+    let (scenario, _) = load(&args.file)?;
+    let problem = scenario
+        .validate_dynamic()
+        .map_err(|e| Failure::input(e.to_string()))?;
+    let cfg = args.common.config(args.planner)?;
+    let (report, trace) = run(&problem, &cfg, args.trace.is_some());
+    if let (Some(path), Some(trace)) = (&args.trace, trace) {
+        let text = serde_json::to_string(&trace).unwrap_or_default();
+        std::fs::write(path, text).map_err(|e| Failure {
+            code: 3,
+            message: format!("{path}: {e}"),
+        })?;
+    }
+    println!("{}", serde_json::to_string(&report).unwrap_or_default());
+    Ok(())
+}
+
+#[derive(Args)]
+pub struct BenchArgs {
+    /// Number of random scenarios (seeds seed .. seed + sims).
+    #[arg(long, default_value_t = 100)]
+    sims: u64,
+    /// Obstacles per scenario.
+    #[arg(long, default_value_t = 10)]
+    obstacles: usize,
+    /// Vertices per scenario.
+    #[arg(long, default_value_t = 50)]
+    vertices: usize,
+    /// The first seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Planners to run (repeat or comma-separate; default both).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    planner: Vec<DynPlanner>,
+    #[command(flatten)]
+    common: LoopArgs,
+    /// The fastest an obstacle moves, m/s.
+    #[arg(long, default_value_t = SETUP.max_obstacle_speed)]
+    max_obstacle_speed: f64,
+    /// One JSON line per run instead of the summary.
+    #[arg(long)]
+    jsonl: bool,
+}
+
+pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
+    if !(args.max_obstacle_speed.is_finite() && args.max_obstacle_speed >= 0.0) {
+        return Err(Failure::input(
+            "max-obstacle-speed: must be a non-negative number",
+        ));
+    }
+    let planners = if args.planner.is_empty() {
+        vec![DynPlanner::Ppide, DynPlanner::Astar]
+    } else {
+        args.planner.clone()
+    };
+    let configs = planners
+        .iter()
+        .map(|p| args.common.config(*p))
+        .collect::<Result<Vec<_>, _>>()?;
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(args.sims * configs.len() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    });
+    let tick = || {
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    };
+    let setup = Setup {
+        max_obstacle_speed: args.max_obstacle_speed,
+        ..SETUP
+    };
+    let results = batch(
+        args.sims,
+        args.seed,
+        args.obstacles,
+        args.vertices,
+        setup,
+        &configs,
+        &tick,
+    )
+    .map_err(|e| Failure::input(e.to_string()))?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    if args.jsonl {
+        for runs in &results {
+            for r in runs {
+                println!("{}", serde_json::to_string(r).unwrap_or_default());
+            }
+        }
+        return Ok(());
+    }
+    println!(
+        "{} runs each, {} obstacles / {} vertices, obstacles up to {} m/s, seeds {}..{}",
+        args.sims,
+        args.obstacles,
+        args.vertices,
+        args.max_obstacle_speed,
+        args.seed,
+        args.seed + args.sims - 1
+    );
+    println!(
+        "{:<7} {:<7} {:<9} {:>8} {:>9} {:>10} {:>7} {:>7} {:>10} {:>12} {:>12} {:>12}",
+        "planner",
+        "predict",
+        "safety",
+        "success",
+        "no-crash",
+        "collisions",
+        "R",
+        "R*",
+        "travel/s",
+        "plan/run ms",
+        "median ms",
+        "round us"
+    );
+    for runs in &results {
+        let s = summarize(runs);
+        println!(
+            "{:<7} {:<7} {:<9} {:>7.1}% {:>8.1}% {:>10} {:>7.4} {:>7.4} {:>10.1} {:>12.3} {:>12.3} {:>12.1}",
+            s.planner,
+            s.predictor,
+            format!("{:?}", s.safety).to_lowercase(),
+            100.0 * s.success_rate,
+            100.0 * s.collision_free_rate,
+            s.collisions,
+            s.mean_ratio,
+            s.mean_optimum_ratio,
+            s.mean_travel_time,
+            s.mean_plan_micros / 1000.0,
+            s.median_plan_micros / 1000.0,
+            s.median_round_plan_micros
+        );
+    }
+    Ok(())
+}

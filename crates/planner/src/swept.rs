@@ -1,0 +1,141 @@
+//! The region an obstacle sweeps between two poses: the swept safety mode's obstacles.
+
+use ppide_geometry::{DVec2, Obstacle, Polygon, Segment, orient};
+use ppide_motion::{MovingObstacle, Pose};
+use std::cmp::Ordering;
+
+/// Rotation covered by one intermediate pose of the swept hull. Between two sampled poses a
+/// vertex at distance r from the reference point strays at most r (1 - cos(STEP / 2)) outside
+/// the chord, under 0.9% of r for this step: the hull is conservative up to that.
+pub const ROTATION_STEP: f64 = std::f64::consts::PI / 12.0;
+
+/// The convex hull of points (Andrew's monotone chain on exact orientation), counter-clockwise,
+/// without collinear points.
+pub fn convex_hull(mut pts: Vec<DVec2>) -> Vec<DVec2> {
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    pts.dedup();
+    if pts.len() < 3 {
+        return pts;
+    }
+    let mut hull: Vec<DVec2> = Vec::with_capacity(pts.len() * 2);
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &DVec2>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && orient(hull[hull.len() - 2], hull[hull.len() - 1], p) != Ordering::Greater
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+/// The obstacle covering everything `o` occupies while its pose runs from `now` to `next`
+/// (translation and rotation interpolated linearly): the convex hull of its poses at both ends
+/// and every [`ROTATION_STEP`] of rotation between. Exact for a translating convex polygon or
+/// segment; conservative (larger) for non-convex shapes.
+pub fn swept(o: &MovingObstacle, now: Pose, next: Pose) -> Obstacle {
+    swept_through(o, &[now, next])
+}
+
+/// The region swept along a sequence of poses (each step interpolated linearly): the convex
+/// hull of all of them, with intermediate poses every [`ROTATION_STEP`] of rotation.
+pub fn swept_through(o: &MovingObstacle, poses: &[Pose]) -> Obstacle {
+    let mut pts = Vec::new();
+    for w in poses.windows(2) {
+        let (now, next) = (w[0], w[1]);
+        let turn = (next.heading - now.heading).abs();
+        let steps = ((turn / ROTATION_STEP).ceil() as usize).max(1);
+        for k in 0..=steps {
+            let f = k as f64 / steps as f64;
+            let pose = Pose {
+                position: now.position.lerp(next.position, f),
+                heading: now.heading + (next.heading - now.heading) * f,
+            };
+            pts.extend_from_slice(o.at_pose(pose).vertices());
+        }
+    }
+    let next = poses[poses.len() - 1];
+    let hull = convex_hull(pts);
+    if hull.len() >= 3
+        && let Ok(p) = Polygon::new(hull.clone())
+    {
+        return Obstacle::Planar(p);
+    }
+    // All points on one line (a segment sliding along itself): the covering segment.
+    match (hull.first(), hull.last()) {
+        (Some(&a), Some(&b)) if a != b => Segment::new(a, b)
+            .map(Obstacle::Linear)
+            .unwrap_or_else(|_| o.at_pose(next)),
+        _ => o.at_pose(next),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ppide_motion::{Motion, Path};
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    #[test]
+    fn hull_of_a_square_and_its_translate_is_a_hexagon() {
+        let sq = [v(0., 0.), v(1., 0.), v(1., 1.), v(0., 1.)];
+        let mut pts = sq.to_vec();
+        pts.extend(sq.iter().map(|p| *p + v(2., 1.)));
+        let h = convex_hull(pts);
+        assert_eq!(h.len(), 6);
+        assert!(Polygon::new(h).unwrap().is_ccw());
+    }
+
+    #[test]
+    fn swept_segment_covers_both_poses_and_between() {
+        let seg = Obstacle::Linear(Segment::new(v(0., 0.), v(0., 2.)).unwrap());
+        let o = MovingObstacle::new(
+            seg,
+            Motion::new(Path::Linear {
+                velocity: v(1., 0.),
+            }),
+        );
+        let region = swept(&o, o.pose(0.0), o.pose(3.0));
+        let Obstacle::Planar(poly) = region else {
+            panic!("a parallelogram")
+        };
+        assert_eq!(poly.vertices().len(), 4);
+        for t in [0.0, 0.5, 1.7, 3.0] {
+            for p in o.at(t).vertices() {
+                assert_ne!(
+                    poly.locate(*p),
+                    ppide_geometry::Location::Outside,
+                    "t = {t}"
+                );
+            }
+        }
+        assert_eq!(poly.locate(v(1.5, 1.0)), ppide_geometry::Location::Inside);
+    }
+
+    #[test]
+    fn swept_along_its_own_line_is_a_longer_segment() {
+        let seg = Obstacle::Linear(Segment::new(v(0., 0.), v(2., 0.)).unwrap());
+        let o = MovingObstacle::new(
+            seg,
+            Motion::new(Path::Linear {
+                velocity: v(1., 0.),
+            }),
+        );
+        let Obstacle::Linear(s) = swept(&o, o.pose(0.0), o.pose(1.0)) else {
+            panic!("a segment")
+        };
+        assert_eq!(*s.ends(), [v(0., 0.), v(3., 0.)]);
+    }
+}

@@ -1,0 +1,145 @@
+//! The PPIDE loop end to end on hand-made dynamic scenes.
+
+use ppide_planner::{Forecast, PlannerChoice, RunReport, Safety, SimConfig, run};
+use ppide_predict::{PredictorKind, Settings};
+use ppide_scene::{GenParams, Scenario, generate};
+use ppide_search::{PaperSearch, Planner};
+
+fn scene(json: &str) -> ppide_scene::DynamicProblem {
+    Scenario::from_json(json)
+        .unwrap()
+        .validate_dynamic()
+        .unwrap()
+}
+
+fn cfg(planner: PlannerChoice, forecast: Forecast, safety: Safety) -> SimConfig {
+    SimConfig {
+        planner,
+        forecast,
+        safety,
+    }
+}
+
+const AR: Forecast = Forecast::Predictor(
+    PredictorKind::Ar,
+    Settings {
+        framing: ppide_predict::DEFAULT_FRAMING,
+        window: ppide_predict::DEFAULT_WINDOW,
+        seed: 1,
+        ar_order: ppide_predict::DEFAULT_AR_ORDER,
+    },
+);
+
+#[test]
+fn with_static_obstacles_ppide_travels_the_static_search_path() {
+    let p = scene(
+        r#"{"workspace": {"min": [0, 0], "max": [100, 100]}, "start": [5, 50], "goal": [95, 50],
+            "obstacles": [{"kind": "segment", "vertices": [[40, 20], [40, 60]]},
+                          {"kind": "polygon", "vertices": [[60, 40], [70, 40], [70, 65], [60, 65]]}]}"#,
+    );
+    let world = p.world_at(0.0);
+    let static_len = PaperSearch::default()
+        .plan(&world, p.start, p.goal)
+        .unwrap()
+        .length();
+    for safety in [Safety::Snapshot, Safety::Swept] {
+        for forecast in [Forecast::Oracle, AR] {
+            let (r, _) = run(
+                &p,
+                &cfg(PlannerChoice::Ppide { smooth: false }, forecast, safety),
+                false,
+            );
+            assert!(r.reached && r.collisions == 0, "{r:?}");
+            assert!(
+                (r.length - static_len).abs() < 1e-6,
+                "{} vs {static_len}",
+                r.length
+            );
+            assert!(r.ratio + 1e-9 >= r.optimum_ratio.unwrap());
+            // Travel time is length / speed: the robot never waits with static obstacles.
+            assert!((r.travel_time - static_len / p.speed).abs() < 1e-6);
+            assert_eq!(r.waits, 0);
+        }
+    }
+}
+
+#[test]
+fn a_robot_blocked_for_a_while_waits_then_reaches_the_goal() {
+    // A door spanning the whole corridor height slides up and out at 2 m/s.
+    let p = scene(
+        r#"{"workspace": {"min": [0, 0], "max": [100, 20]}, "start": [5, 10], "goal": [95, 10],
+            "obstacles": [{"kind": "polygon", "vertices": [[48, 0], [52, 0], [52, 20], [48, 20]],
+                           "motion": {"type": "linear", "velocity": [0, 2]}}]}"#,
+    );
+    for planner in [
+        PlannerChoice::Ppide { smooth: false },
+        PlannerChoice::Astar(Default::default()),
+    ] {
+        let (r, _) = run(&p, &cfg(planner, Forecast::Oracle, Safety::Swept), false);
+        assert!(r.reached, "{r:?}");
+        assert!(r.waits >= 1, "the door seals the corridor at first: {r:?}");
+        assert_eq!(r.collisions, 0, "{r:?}");
+        assert!(r.travel_time > 90.0 / p.speed, "waiting costs time");
+    }
+}
+
+#[test]
+fn a_wall_crossing_the_robot_between_rounds_is_judged_a_collision() {
+    // Snapshot planning with the "last" predictor cannot see a fast wall coming: the judge
+    // must catch the crossing even though it happens between two round boundaries.
+    let p = scene(
+        r#"{"workspace": {"min": [0, 0], "max": [100, 100]}, "start": [5, 50], "goal": [95, 50],
+            "round": 2.0,
+            "obstacles": [{"kind": "segment", "vertices": [[30, 0], [30, 100]],
+                           "motion": {"type": "linear", "velocity": [-4, 0]}}]}"#,
+    );
+    let last = Forecast::Predictor(PredictorKind::Last, Settings::default());
+    let (r, _) = run(
+        &p,
+        &cfg(
+            PlannerChoice::Ppide { smooth: false },
+            last,
+            Safety::Snapshot,
+        ),
+        false,
+    );
+    assert!(r.collisions >= 1, "{r:?}");
+    assert!(r.collision_list[0].time > 0.0);
+}
+
+fn without_times(mut r: RunReport) -> RunReport {
+    r.plan_micros = 0.0;
+    r.plan_micros_median = 0.0;
+    r.predict_micros = 0.0;
+    r
+}
+
+#[test]
+fn the_loop_is_deterministic_for_a_seed() {
+    let s = generate(&GenParams {
+        obstacles: 10,
+        vertices: 50,
+        seed: 3,
+        size: 100.0,
+        max_obstacle_speed: Some(1.5),
+    })
+    .unwrap();
+    let p = s.validate_dynamic().unwrap();
+    for c in [
+        cfg(
+            PlannerChoice::Ppide { smooth: false },
+            Forecast::Predictor(PredictorKind::Bp, Settings::default()),
+            Safety::Swept,
+        ),
+        cfg(
+            PlannerChoice::Astar(Default::default()),
+            AR,
+            Safety::Snapshot,
+        ),
+    ] {
+        let (a, ta) = run(&p, &c, true);
+        let (b, tb) = run(&p, &c, true);
+        assert_eq!(without_times(a), without_times(b));
+        assert_eq!(ta, tb);
+    }
+}
