@@ -57,13 +57,23 @@ fn expect_error(scene: &str, code: i32, message: &str) {
 }
 
 #[test]
-fn no_arguments_prints_the_comparison_table() {
-    let o = ppide(&[], None);
+fn no_arguments_prints_the_comparison_table_and_writes_the_pictures() {
+    let dir = std::env::temp_dir().join(format!("ppide-default-{}", std::process::id()));
+    let o = ppide(&["--out", dir.to_str().unwrap()], None);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     for name in ["paper ", "paper+smooth", "visgraph"] {
         assert!(out.contains(name), "{out}");
     }
+    for file in [
+        "ppide-default-plan.svg",
+        "ppide-default-strip.svg",
+        "ppide-default-replay.html",
+    ] {
+        assert!(dir.join(file).exists(), "{file} not written");
+        assert!(out.contains(file), "the output says where {file} is");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -465,4 +475,126 @@ fn bench_summarises_and_prints_jsonl() {
     );
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).starts_with("error: vertices:"));
+}
+
+#[test]
+fn simulate_draws_and_replay_refuses_broken_or_foreign_traces() {
+    let dir = std::env::temp_dir().join(format!("ppide-replay-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let at = |name: &str| dir.join(name).to_str().unwrap().to_string();
+    let generated = ppide(
+        &[
+            "gen",
+            "--obstacles",
+            "4",
+            "--vertices",
+            "14",
+            "--seed",
+            "5",
+            "--dynamic",
+        ],
+        None,
+    );
+    std::fs::write(at("d.json"), stdout(&generated)).unwrap();
+    let o = ppide(
+        &[
+            "simulate",
+            &at("d.json"),
+            "--predictor",
+            "cv",
+            "--trace",
+            &at("t.json"),
+            "--html",
+            &at("r.html"),
+            "--svg",
+            &at("s.svg"),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::read_to_string(at("r.html"))
+            .unwrap()
+            .starts_with("<!doctype html>")
+    );
+    assert!(
+        std::fs::read_to_string(at("s.svg"))
+            .unwrap()
+            .starts_with("<svg")
+    );
+    let o = ppide(
+        &[
+            "replay",
+            &at("t.json"),
+            "--scenario",
+            &at("d.json"),
+            "--html",
+            &at("r2.html"),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let trace = std::fs::read_to_string(at("t.json")).unwrap();
+    std::fs::write(at("cut.json"), &trace[..trace.len() / 2]).unwrap();
+    let o = ppide(&["replay", &at("cut.json"), "--html", &at("x.html")], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).starts_with("error: trace: "), "{}", stderr(&o));
+    assert_eq!(stderr(&o).lines().count(), 1);
+    let other = ppide(
+        &[
+            "gen",
+            "--obstacles",
+            "4",
+            "--vertices",
+            "14",
+            "--seed",
+            "6",
+            "--dynamic",
+        ],
+        None,
+    );
+    std::fs::write(at("other.json"), stdout(&other)).unwrap();
+    let o = ppide(
+        &[
+            "replay",
+            &at("t.json"),
+            "--scenario",
+            &at("other.json"),
+            "--html",
+            &at("x.html"),
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("error: trace: from another scenario"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.join("x.html").exists(), "no broken page is written");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn plan_overlays_several_planners_in_one_svg() {
+    let dir = std::env::temp_dir().join(format!("ppide-svg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("plan.svg");
+    let o = ppide(
+        &[
+            "plan",
+            "-",
+            "--planner",
+            "paper,visgraph",
+            "--svg",
+            svg.to_str().unwrap(),
+        ],
+        Some(SCENE),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o).lines().count(), 2, "one JSON line per planner");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert_eq!(text.matches("class=\"plan\"").count(), 2);
+    assert_eq!(text.matches("class=\"obstacle").count(), 2);
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -4,6 +4,8 @@
 //!   with our figures beside them; about ten minutes, for the BP rows of Table 3); `--quick`
 //!   regenerates only the fast sections and keeps the full Table 3; `--check` fails when the
 //!   fast sections are stale.
+//! - `cargo xtask browser-test`: open the default replay in headless Chromium and check from
+//!   the page that it plays (CI installs Chromium first).
 //! - `cargo xtask proptest [--cases N]`: the property tests of reach and the planners with many
 //!   cases (default 20000), in release mode.
 //! - `cargo xtask static-stats [--sims N] [--seed S]`: the paper's search against the exact
@@ -15,7 +17,7 @@ use std::process::{Command, ExitCode};
 
 fn usage() -> ExitCode {
     eprintln!(
-        "usage: cargo xtask tables [--quick|--check] | proptest [--cases N] | static-stats [--sims N] [--seed S]"
+        "usage: cargo xtask tables [--quick|--check] | browser-test | proptest [--cases N] | static-stats [--sims N] [--seed S]"
     );
     ExitCode::from(2)
 }
@@ -24,6 +26,16 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("tables") => tables(&args[1..]),
+        Some("browser-test") => match xtask::browser::run() {
+            Ok(msg) => {
+                eprintln!("xtask: browser test passed: {msg}");
+                ExitCode::SUCCESS
+            }
+            Err(msg) => {
+                eprintln!("xtask: browser test FAILED: {msg}");
+                ExitCode::FAILURE
+            }
+        },
         Some("proptest") => proptest(&args[1..]),
         Some("static-stats") => static_stats(&args[1..]),
         _ => usage(),
@@ -138,38 +150,54 @@ fn tables(args: &[String]) -> ExitCode {
         [flag] if flag == "--quick" => (false, true),
         _ => return usage(),
     };
-    let path = xtask::workspace_root().join(xtask::TABLES_PATH);
+    let root = xtask::workspace_root();
+    let path = root.join(xtask::TABLES_PATH);
     let current = std::fs::read_to_string(&path).unwrap_or_default();
+    let mut files = xtask::quick_files();
     let fresh = if quick {
         xtask::tables_markdown_keeping_full(&current)
     } else {
         let clock = std::time::Instant::now();
-        let full = xtask::table3::full_markdown(&|msg| eprintln!("xtask: {msg}"));
+        let (full, full_files) = xtask::table3::full_markdown(&|msg| eprintln!("xtask: {msg}"));
         eprintln!(
             "xtask: full tables took {:.0} s",
             clock.elapsed().as_secs_f64()
         );
+        files.extend(full_files);
         xtask::assemble(&xtask::quick_markdown(), &full)
     };
     if check {
+        let mut stale: Vec<String> = files
+            .iter()
+            .filter(|(f, text)| {
+                std::fs::read_to_string(root.join(f)).ok().as_deref() != Some(text.as_str())
+            })
+            .map(|(f, _)| f.clone())
+            .collect();
         if current != fresh {
+            stale.insert(0, xtask::TABLES_PATH.to_string());
+        }
+        if !stale.is_empty() {
             eprintln!(
-                "{} is stale: run `cargo xtask tables` and commit",
-                xtask::TABLES_PATH
+                "stale: {}: run `cargo xtask tables --quick` (or `cargo xtask tables`) and commit",
+                stale.join(", ")
             );
             return ExitCode::FAILURE;
         }
-        eprintln!("{} is up to date", xtask::TABLES_PATH);
+        eprintln!("{} and its pictures are up to date", xtask::TABLES_PATH);
         return ExitCode::SUCCESS;
     }
-    match std::fs::write(&path, fresh) {
-        Ok(()) => {
-            eprintln!("wrote {}", xtask::TABLES_PATH);
-            ExitCode::SUCCESS
+    files.push((xtask::TABLES_PATH.to_string(), fresh));
+    for (f, text) in &files {
+        let target = root.join(f);
+        if let Some(dir) = target.parent() {
+            let _ = std::fs::create_dir_all(dir);
         }
-        Err(e) => {
-            eprintln!("xtask: {}: {e}", path.display());
-            ExitCode::FAILURE
+        if let Err(e) = std::fs::write(&target, text) {
+            eprintln!("xtask: {}: {e}", target.display());
+            return ExitCode::FAILURE;
         }
+        eprintln!("wrote {f}");
     }
+    ExitCode::SUCCESS
 }

@@ -333,23 +333,19 @@ pub fn markdown() -> String {
         }
     }
 
-    out.push_str("\n### Fig. 6: BP training error per epoch\n\n");
+    out.push_str(
+        "\nPredicted against true positions: ![Table 1 (BP)](images/table1-bp.svg) \
+         ![Table 2 (RBF)](images/table2-rbf.svg)\n",
+    );
+    out.push_str(
+        "\n### Fig. 6: BP training error per epoch\n\n![Fig. 6](images/fig6-bp-training.svg)\n\n",
+    );
     out.push_str(
         "MSE (in mapminmax-scaled units) before training (epoch 0) and after each trainlm epoch, \
          for the round-6 prediction (5 samples), seed 1. The paper reports about 1e-20 after 3-4 \
          epochs.\n\n| epoch | X1 | X2 |\n|---|---|---|\n",
     );
-    let s = series();
-    let curves: Vec<Vec<f64>> = [&s[0], &s[1]]
-        .iter()
-        .map(|values| {
-            let mut bp = Bp::new(settings.framing, settings.window, TABLE_SEED);
-            let _ = bp.predict(&values[..5], 1);
-            bp.last_training()
-                .map(|t| t.mse.clone())
-                .unwrap_or_default()
-        })
-        .collect();
+    let curves = training_curves();
     let len = curves.iter().map(Vec::len).max().unwrap_or(0);
     for epoch in 0..len {
         let cell = |c: &Vec<f64>| c.get(epoch).map_or(String::new(), |v| format!("{v:.3e}"));
@@ -361,4 +357,84 @@ pub fn markdown() -> String {
         );
     }
     out
+}
+
+/// The BP training curves of the round-6 predictions of X1 and X2 (seed 1).
+fn training_curves() -> Vec<Vec<f64>> {
+    let s = series();
+    let settings = Settings::default();
+    [&s[0], &s[1]]
+        .iter()
+        .map(|values| {
+            let mut bp = Bp::new(settings.framing, settings.window, TABLE_SEED);
+            let _ = bp.predict(&values[..5], 1);
+            bp.last_training()
+                .map(|t| t.mse.clone())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+/// Plots: Fig. 6 and predicted against true positions for Tables 1 and 2.
+pub fn plots() -> crate::Files {
+    use ppide_viz::plot::{Series, line_plot};
+    let curves = training_curves();
+    let curve = |name: &str, c: &[f64]| Series {
+        name: name.into(),
+        points: c.iter().enumerate().map(|(e, m)| (e as f64, *m)).collect(),
+    };
+    let fig6 = line_plot(
+        "Fig. 6: BP training error (trainlm, round-6 prediction, seed 1)",
+        "epoch",
+        "MSE (scaled units, log scale)",
+        &[
+            curve("X1 (uniform motion)", &curves[0]),
+            curve("X2 (uniform deceleration)", &curves[1]),
+        ],
+        true,
+    );
+    let s = series();
+    let settings = Settings {
+        seed: TABLE_SEED,
+        ..Settings::default()
+    };
+    let mut files = vec![("docs/images/fig6-bp-training.svg".to_string(), fig6)];
+    for (file, title, kind) in [
+        (
+            "docs/images/table1-bp.svg",
+            "Table 1: BP predictions against the truth",
+            PredictorKind::Bp,
+        ),
+        (
+            "docs/images/table2-rbf.svg",
+            "Table 2: RBF predictions against the truth",
+            PredictorKind::Rbf,
+        ),
+    ] {
+        let r = rows(kind, &settings);
+        let truth = |k: usize| Series {
+            name: format!("{} (true)", ["X1", "X2"][k]),
+            points: s[k]
+                .iter()
+                .enumerate()
+                .map(|(i, v)| ((i + 1) as f64, *v))
+                .collect(),
+        };
+        let pred = |k: usize| Series {
+            name: format!("{}* ({})", ["X1", "X2"][k], kind.name()),
+            points: r
+                .iter()
+                .map(|row| (row.round as f64, row.pred[k]))
+                .collect(),
+        };
+        let svg = line_plot(
+            title,
+            "round",
+            "position / m",
+            &[truth(0), pred(0), truth(1), pred(1)],
+            false,
+        );
+        files.push((file.to_string(), svg));
+    }
+    files
 }

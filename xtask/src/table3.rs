@@ -94,8 +94,11 @@ pub fn smoke_markdown() -> String {
     out
 }
 
-/// The full Table 3 and the speed sweep (slow: BP rows; `cargo xtask tables` prints timings).
-pub fn full_markdown(progress: &dyn Fn(&str)) -> String {
+/// The full Table 3 and the speed sweep (slow: BP rows; `cargo xtask tables` prints timings),
+/// with their plots.
+pub fn full_markdown(progress: &dyn Fn(&str)) -> (String, crate::Files) {
+    use ppide_viz::plot::{Series, histogram, line_plot};
+    let mut files = Vec::new();
     let mut out = String::new();
     out.push_str("## Table 3: PPIDE against A* among moving obstacles\n\n");
     out.push_str(&setup_text(&SETUP));
@@ -110,6 +113,7 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> String {
         "| obstacles | planner | predictor | mean plan compute / run, ms | median per run, ms | median per round, µs | mean predict compute / run, ms |\n|---|---|---|---|---|---|---|\n",
     );
     for &(n, v, p_time, p_r, a_time, a_r) in &TABLE3 {
+        let mut ratios: Vec<(String, Vec<f64>)> = Vec::new();
         let _ = writeln!(out, "### {n} obstacles ({v} vertices)\n");
         let _ = writeln!(
             out,
@@ -132,6 +136,13 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> String {
             ));
             for runs in &results {
                 let s = summarize(runs);
+                ratios.push((
+                    format!("{} + {}", s.planner, s.predictor),
+                    runs.iter()
+                        .filter(|r| r.report.reached)
+                        .map(|r| r.report.ratio)
+                        .collect(),
+                ));
                 let _ = writeln!(out, "{}", outcome_row(&s));
                 let _ = writeln!(
                     timing,
@@ -145,6 +156,22 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> String {
                 );
             }
         }
+        let file = format!("docs/images/table3-r-{n}.svg");
+        let _ = writeln!(
+            out,
+            "\n![Distribution of R, {n} obstacles](images/table3-r-{n}.svg)"
+        );
+        files.push((
+            file,
+            histogram(
+                &format!("Table 3: distribution of R, {n} obstacles ({v} vertices)"),
+                "R = length / |pq|",
+                &ratios,
+                1.0,
+                1.6,
+                24,
+            ),
+        ));
         out.push('\n');
     }
     out.push_str("### Compute time (measured when this file was generated; not checked, it differs between runs)\n\n");
@@ -173,17 +200,20 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> String {
         out.push_str("---|");
     }
     out.push('\n');
+    let mut curves = Vec::new();
     for kind in kinds {
         for safety in [Safety::Snapshot, Safety::Swept] {
             let clock = std::time::Instant::now();
             let name = kind.map_or("oracle", |k| k.name());
-            let _ = write!(out, "| {name} | {} |", format!("{safety:?}").to_lowercase());
+            let safety_name = format!("{safety:?}").to_lowercase();
+            let _ = write!(out, "| {name} | {safety_name} |");
+            let mut points = Vec::new();
             for f in SWEEP_FRACTIONS {
                 let setup = Setup {
                     max_obstacle_speed: f * ppide_scene::DEFAULT_SPEED,
                     ..SETUP
                 };
-                let cell = batch(
+                let summary = batch(
                     SWEEP_SIMS,
                     1,
                     10,
@@ -193,8 +223,8 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> String {
                     &|| {},
                 )
                 .ok()
-                .and_then(|r| r.first().map(|runs| summarize(runs)))
-                .map_or("n/a".to_string(), |s| {
+                .and_then(|r| r.first().map(|runs| summarize(runs)));
+                let cell = summary.as_ref().map_or("n/a".to_string(), |s| {
                     format!(
                         "{} / {} / {:.3}",
                         pct(s.success_rate),
@@ -202,8 +232,15 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> String {
                         s.mean_ratio
                     )
                 });
+                if let Some(s) = &summary {
+                    points.push((f, s.collision_free_rate));
+                }
                 let _ = write!(out, " {cell} |");
             }
+            curves.push(Series {
+                name: format!("{name}, {safety_name}"),
+                points,
+            });
             out.push('\n');
             progress(&format!(
                 "sweep {name} {safety:?}: {:.1} s",
@@ -211,5 +248,16 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> String {
             ));
         }
     }
-    out
+    out.push_str("\n![Runs without collision against obstacle speed](images/speed-sweep.svg)\n");
+    files.push((
+        "docs/images/speed-sweep.svg".to_string(),
+        line_plot(
+            "PPIDE: share of runs without collision against obstacle speed (10 obstacles)",
+            "maximum obstacle speed / robot speed",
+            "share of runs without collision",
+            &curves,
+            false,
+        ),
+    ));
+    (out, files)
 }

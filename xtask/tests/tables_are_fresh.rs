@@ -11,3 +11,15 @@ fn docs_tables_md_is_up_to_date() {
         xtask::TABLES_PATH
     );
 }
+
+#[test]
+fn docs_images_are_up_to_date() {
+    let root = xtask::workspace_root();
+    for (file, text) in xtask::quick_files() {
+        let current = std::fs::read_to_string(root.join(&file)).unwrap_or_default();
+        assert!(
+            current == text,
+            "{file} is stale: run `cargo xtask tables --quick` and commit"
+        );
+    }
+}

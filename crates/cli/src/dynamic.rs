@@ -1,8 +1,8 @@
 //! `ppide simulate` and `ppide bench`.
 
 use crate::Failure;
-use crate::plan::load;
-use crate::predict::PredictorName;
+use crate::plan::{display_name, load, write_file};
+use crate::predict::parse_predictor;
 use clap::{Args, ValueEnum};
 use ppide_astar::GridAstar;
 use ppide_planner::bench::{SETUP, Setup, batch, summarize};
@@ -19,38 +19,14 @@ pub enum DynPlanner {
     Astar,
 }
 
-/// Predictors, the oracle included.
-#[derive(Clone, Copy, ValueEnum)]
-pub enum ForecastName {
-    /// The paper's BP network.
-    Bp,
-    /// The paper's RBF network.
-    Rbf,
-    /// AR(2) least squares.
-    Ar,
-    /// Constant velocity.
-    Cv,
-    /// Constant acceleration.
-    Ca,
-    /// Standing still.
-    Last,
-    /// The true future pose.
-    Oracle,
-}
-
-impl ForecastName {
-    fn forecast(self) -> Forecast {
-        let named = |p: PredictorName| Forecast::Predictor(p.kind(), Settings::default());
-        match self {
-            ForecastName::Bp => named(PredictorName::Bp),
-            ForecastName::Rbf => named(PredictorName::Rbf),
-            ForecastName::Ar => named(PredictorName::Ar),
-            ForecastName::Cv => named(PredictorName::Cv),
-            ForecastName::Ca => named(PredictorName::Ca),
-            ForecastName::Last => named(PredictorName::Last),
-            ForecastName::Oracle => Forecast::Oracle,
-        }
+/// Parses `oracle` or a predictor name.
+fn parse_forecast(name: &str) -> Result<Forecast, String> {
+    if name == "oracle" {
+        return Ok(Forecast::Oracle);
     }
+    parse_predictor(name)
+        .map(|k| Forecast::Predictor(k, Settings::default()))
+        .map_err(|e| format!("{e}, or oracle"))
 }
 
 /// The safety mode.
@@ -65,9 +41,9 @@ pub enum SafetyName {
 /// Options shared by simulate and bench.
 #[derive(Args)]
 pub struct LoopArgs {
-    /// The predictor.
-    #[arg(long, value_enum, default_value_t = ForecastName::Bp)]
-    predictor: ForecastName,
+    /// The predictor: bp (the paper's), rbf, ar, cv, ca, last, or oracle (the true future pose).
+    #[arg(long, value_parser = parse_forecast, default_value = "bp")]
+    predictor: Forecast,
     /// The safety mode.
     #[arg(long, value_enum, default_value_t = SafetyName::Swept)]
     safety: SafetyName,
@@ -96,7 +72,7 @@ impl LoopArgs {
                     shortcut: false,
                 }),
             },
-            forecast: self.predictor.forecast(),
+            forecast: self.predictor,
             safety: match self.safety {
                 SafetyName::Snapshot => Safety::Snapshot,
                 SafetyName::Swept => Safety::Swept,
@@ -117,6 +93,84 @@ pub struct SimulateArgs {
     /// Write every round (robot, true and predicted obstacles, the plan) to this JSON file.
     #[arg(long)]
     trace: Option<String>,
+    /// Write a self-contained HTML replay of the run.
+    #[arg(long)]
+    html: Option<String>,
+    /// Write four representative states side by side (the paper's Fig. 4) as SVG.
+    #[arg(long)]
+    svg: Option<String>,
+}
+
+#[derive(Args)]
+pub struct ReplayArgs {
+    /// A trace written by `ppide simulate --trace`.
+    trace: String,
+    /// The scenario the trace should belong to (checked when given).
+    #[arg(long)]
+    scenario: Option<String>,
+    /// Write the HTML replay here.
+    #[arg(long)]
+    html: Option<String>,
+    /// Write the four-state SVG strip here.
+    #[arg(long)]
+    svg: Option<String>,
+}
+
+fn draw(
+    name: &str,
+    trace: &ppide_planner::Trace,
+    html: Option<&String>,
+    svg: Option<&String>,
+) -> Result<(), Failure> {
+    if let Some(path) = html {
+        write_file(
+            path,
+            &ppide_viz::replay_html(name, trace).map_err(|e| Failure::input(e.to_string()))?,
+        )?;
+    }
+    if let Some(path) = svg {
+        write_file(
+            path,
+            &ppide_viz::strip_svg(name, trace).map_err(|e| Failure::input(e.to_string()))?,
+        )?;
+    }
+    Ok(())
+}
+
+pub fn replay(args: &ReplayArgs) -> Result<(), Failure> {
+    let text = std::fs::read_to_string(&args.trace)
+        .map_err(|e| Failure::input(format!("{}: {e}", args.trace)))?;
+    let de = &mut serde_json::Deserializer::from_str(&text);
+    let trace: ppide_planner::Trace = serde_path_to_error::deserialize(de)
+        .map_err(|e| Failure::input(format!("trace: {}: {}", e.path(), e.inner())))?;
+    let shapes;
+    let expected = match &args.scenario {
+        None => None,
+        Some(file) => {
+            let (scenario, _) = load(file)?;
+            shapes = scenario
+                .obstacles
+                .iter()
+                .map(|o| o.vertices.clone())
+                .collect::<Vec<_>>();
+            Some(ppide_viz::TraceScenario {
+                workspace: [scenario.workspace.min, scenario.workspace.max],
+                start: scenario.start,
+                goal: scenario.goal,
+                shapes: &shapes[..],
+            })
+        }
+    };
+    ppide_viz::check_trace(&trace, expected).map_err(|e| Failure::input(e.to_string()))?;
+    if args.html.is_none() && args.svg.is_none() {
+        return Err(Failure::input("nothing to write: give --html and/or --svg"));
+    }
+    draw(
+        &display_name(&args.trace),
+        &trace,
+        args.html.as_ref(),
+        args.svg.as_ref(),
+    )
 }
 
 pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
@@ -125,13 +179,18 @@ pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
         .validate_dynamic()
         .map_err(|e| Failure::input(e.to_string()))?;
     let cfg = args.common.config(args.planner)?;
-    let (report, trace) = run(&problem, &cfg, args.trace.is_some());
-    if let (Some(path), Some(trace)) = (&args.trace, trace) {
-        let text = serde_json::to_string(&trace).unwrap_or_default();
-        std::fs::write(path, text).map_err(|e| Failure {
-            code: 3,
-            message: format!("{path}: {e}"),
-        })?;
+    let wants_trace = args.trace.is_some() || args.html.is_some() || args.svg.is_some();
+    let (report, trace) = run(&problem, &cfg, wants_trace);
+    if let Some(trace) = trace {
+        if let Some(path) = &args.trace {
+            write_file(path, &serde_json::to_string(&trace).unwrap_or_default())?;
+        }
+        draw(
+            &display_name(&args.file),
+            &trace,
+            args.html.as_ref(),
+            args.svg.as_ref(),
+        )?;
     }
     println!("{}", serde_json::to_string(&report).unwrap_or_default());
     Ok(())

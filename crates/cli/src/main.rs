@@ -7,7 +7,8 @@
 //! |------|---------|
 //! | 0 | success |
 //! | 1 | no path exists (`error: no path`) |
-//! | 2 | bad input: usage, unreadable file, malformed JSON, invalid scenario |
+//! | 2 | bad input: usage, unreadable file, malformed JSON, invalid scenario or trace |
+//! | 3 | an output file could not be written |
 
 mod dynamic;
 mod plan;
@@ -23,6 +24,9 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// With no command: where to write the default scenario's pictures (default: here).
+    #[arg(long, default_value = ".")]
+    out: std::path::PathBuf,
 }
 
 #[derive(Subcommand)]
@@ -37,6 +41,8 @@ enum Command {
     Simulate(dynamic::SimulateArgs),
     /// Run many random dynamic scenarios and summarise them (the paper's Table 3).
     Bench(dynamic::BenchArgs),
+    /// Draw a saved trace (from `simulate --trace`) as an HTML replay and/or an SVG strip.
+    Replay(dynamic::ReplayArgs),
 }
 
 /// An error for the user: one line, and the exit code it maps to.
@@ -60,12 +66,13 @@ impl Failure {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        None => plan::compare_default(),
+        None => plan::compare_default(&cli.out),
         Some(Command::Gen(args)) => plan::generate_cmd(&args),
         Some(Command::Plan(args)) => plan::plan(&args),
         Some(Command::Predict(args)) => predict::predict(&args),
         Some(Command::Simulate(args)) => dynamic::simulate(&args),
         Some(Command::Bench(args)) => dynamic::bench(&args),
+        Some(Command::Replay(args)) => dynamic::replay(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

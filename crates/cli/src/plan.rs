@@ -47,12 +47,16 @@ pub enum PlannerName {
 pub struct PlanArgs {
     /// Scenario file, or `-` for stdin.
     file: String,
-    /// The planner.
-    #[arg(long, value_enum, default_value_t = PlannerName::Paper)]
-    planner: PlannerName,
+    /// The planner; repeat (or comma-separate) to run several: one JSON line each, and all of
+    /// them overlaid in --svg.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "paper")]
+    planner: Vec<PlannerName>,
     /// Run the shortcut pass after planning (paper planner).
     #[arg(long)]
     smooth: bool,
+    /// Also draw the scenario and every path to this SVG file.
+    #[arg(long)]
+    svg: Option<String>,
 }
 
 /// Reads a scenario file (or stdin for `-`) and validates it.
@@ -132,30 +136,72 @@ fn ratio(length: f64, start: DVec2, goal: DVec2) -> f64 {
 
 pub fn plan(args: &PlanArgs) -> Result<(), Failure> {
     let (_, problem) = load(&args.file)?;
-    let smooth = args.smooth && args.planner == PlannerName::Paper;
-    let p = planner(args.planner, smooth);
-    let (plan, micros) = run(p.as_ref(), &problem)?;
-    let length = plan.length();
-    let out = PlanOutput {
-        planner: match args.planner {
-            PlannerName::Paper => "paper",
-            PlannerName::Visgraph => "visgraph",
-        },
-        smooth,
-        length,
-        straight: problem.start.distance(problem.goal),
-        ratio: ratio(length, problem.start, problem.goal),
-        path: plan.path.iter().map(|v| [v.x, v.y]).collect(),
-        repairs: plan.repairs,
-        fallback: plan.fallback,
-        micros,
-    };
-    println!("{}", serde_json::to_string(&out).unwrap_or_default());
+    let mut drawn = Vec::new();
+    for &name in &args.planner {
+        let smooth = args.smooth && name == PlannerName::Paper;
+        let p = planner(name, smooth);
+        let (plan, micros) = run(p.as_ref(), &problem)?;
+        let length = plan.length();
+        let out = PlanOutput {
+            planner: match name {
+                PlannerName::Paper => "paper",
+                PlannerName::Visgraph => "visgraph",
+            },
+            smooth,
+            length,
+            straight: problem.start.distance(problem.goal),
+            ratio: ratio(length, problem.start, problem.goal),
+            path: plan.path.iter().map(|v| [v.x, v.y]).collect(),
+            repairs: plan.repairs,
+            fallback: plan.fallback,
+            micros,
+        };
+        println!("{}", serde_json::to_string(&out).unwrap_or_default());
+        drawn.push(ppide_viz::PlannedPath {
+            name: p.name().to_string(),
+            path: plan.path,
+        });
+    }
+    if let Some(path) = &args.svg {
+        let title = format!(
+            "{}: {}",
+            display_name(&args.file),
+            drawn
+                .iter()
+                .map(|d| d.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        let svg = ppide_viz::plan_svg(&title, &problem.world, problem.start, problem.goal, &drawn);
+        write_file(path, &svg)?;
+    }
     Ok(())
 }
 
-/// `ppide` with no arguments: every planner on the embedded default scenario.
-pub fn compare_default() -> Result<(), Failure> {
+/// A file name for titles (`-` reads as stdin).
+pub fn display_name(file: &str) -> String {
+    if file == "-" {
+        return "stdin".into();
+    }
+    std::path::Path::new(file)
+        .file_name()
+        .map_or(file.to_string(), |n| n.to_string_lossy().into_owned())
+}
+
+/// Writes an output file; failure is exit code 3.
+pub fn write_file(path: &str, text: &str) -> Result<(), Failure> {
+    std::fs::write(path, text).map_err(|e| Failure {
+        code: 3,
+        message: format!("{path}: {e}"),
+    })
+}
+
+/// The dynamic scenario whose replay `ppide` writes when run with no arguments.
+pub const DEFAULT_DYNAMIC: &str = include_str!("default_dynamic.json");
+
+/// `ppide` with no arguments: every planner on the embedded default scenario, and its pictures
+/// written to `out`.
+pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
     let scenario =
         Scenario::from_json(DEFAULT_SCENARIO).map_err(|e| Failure::input(e.to_string()))?;
     let problem = scenario
@@ -185,8 +231,13 @@ pub fn compare_default() -> Result<(), Failure> {
         Box::new(PaperSearch { smooth: true }),
         Box::new(Visgraph),
     ];
+    let mut drawn = Vec::new();
     for p in &planners {
         let (plan, micros) = run(p.as_ref(), &problem)?;
+        drawn.push(ppide_viz::PlannedPath {
+            name: p.name().to_string(),
+            path: plan.path.clone(),
+        });
         println!(
             "{:<14} {:>10.3} {:>7.4} {:>5} {:>8} {:>9} {:>10.1}",
             p.name(),
@@ -200,6 +251,53 @@ pub fn compare_default() -> Result<(), Failure> {
     }
     println!();
     println!("R = length / |pq| (the paper's R); visgraph is the exact optimum.");
+    std::fs::create_dir_all(out).map_err(|e| Failure {
+        code: 3,
+        message: format!("{}: {e}", out.display()),
+    })?;
+    let at = |name: &str| out.join(name).to_string_lossy().into_owned();
+    let plan_svg = at("ppide-default-plan.svg");
+    let svg = ppide_viz::plan_svg(
+        "default scenario: every planner",
+        &problem.world,
+        problem.start,
+        problem.goal,
+        &drawn,
+    );
+    write_file(&plan_svg, &svg)?;
+    let dynamic = Scenario::from_json(DEFAULT_DYNAMIC)
+        .and_then(|s| s.validate_dynamic())
+        .map_err(|e| Failure::input(e.to_string()))?;
+    let cfg = ppide_planner::SimConfig {
+        planner: ppide_planner::PlannerChoice::Ppide { smooth: false },
+        forecast: ppide_planner::Forecast::Predictor(
+            ppide_predict::PredictorKind::Bp,
+            ppide_predict::Settings::default(),
+        ),
+        safety: ppide_planner::Safety::Swept,
+    };
+    let (report, trace) = ppide_planner::run(&dynamic, &cfg, true);
+    let trace = trace.ok_or_else(|| Failure::input("no trace"))?;
+    let replay = at("ppide-default-replay.html");
+    let strip = at("ppide-default-strip.svg");
+    write_file(
+        &replay,
+        &ppide_viz::replay_html("default dynamic scenario", &trace)
+            .map_err(|e| Failure::input(e.to_string()))?,
+    )?;
+    write_file(
+        &strip,
+        &ppide_viz::strip_svg("default dynamic scenario", &trace)
+            .map_err(|e| Failure::input(e.to_string()))?,
+    )?;
+    println!();
+    println!(
+        "dynamic default (the same obstacles moving; PPIDE, BP, swept): reached {}, {} rounds, {:.1} s, R = {:.4}, {} collisions",
+        report.reached, report.rounds, report.travel_time, report.ratio, report.collisions
+    );
+    println!("wrote {plan_svg}");
+    println!("wrote {strip}");
+    println!("wrote {replay} (open it in a browser)");
     println!(
         "Plan your own: ppide gen --obstacles 10 --vertices 50 --seed 1 > s.json && ppide plan s.json"
     );

@@ -5,35 +5,12 @@ use clap::{Args, ValueEnum};
 use ppide_predict::{Framing, PredictorKind, Settings};
 use serde::Serialize;
 
-/// The predictors, as named on the command line.
-#[derive(Clone, Copy, ValueEnum)]
-pub enum PredictorName {
-    /// The paper's BP network (Levenberg-Marquardt).
-    Bp,
-    /// The paper's RBF network (newrbe, SPREAD = 1).
-    Rbf,
-    /// Linear autoregression, least squares.
-    Ar,
-    /// Constant velocity.
-    Cv,
-    /// Constant acceleration.
-    Ca,
-    /// The last value (standing still).
-    Last,
-}
-
-impl PredictorName {
-    /// The library's kind.
-    pub fn kind(self) -> PredictorKind {
-        match self {
-            PredictorName::Bp => PredictorKind::Bp,
-            PredictorName::Rbf => PredictorKind::Rbf,
-            PredictorName::Ar => PredictorKind::Ar,
-            PredictorName::Cv => PredictorKind::Cv,
-            PredictorName::Ca => PredictorKind::Ca,
-            PredictorName::Last => PredictorKind::Last,
-        }
-    }
+/// Parses a predictor name with the library's own list (`bp`, `rbf`, `ar`, `cv`, `ca`, `last`).
+pub fn parse_predictor(name: &str) -> Result<PredictorKind, String> {
+    PredictorKind::from_name(name).ok_or_else(|| {
+        let names: Vec<&str> = PredictorKind::ALL.iter().map(|k| k.name()).collect();
+        format!("unknown predictor `{name}`; one of {}", names.join(", "))
+    })
 }
 
 /// How the networks see the history.
@@ -47,9 +24,9 @@ pub enum FramingName {
 
 #[derive(Args)]
 pub struct PredictArgs {
-    /// The predictor.
-    #[arg(long, value_enum)]
-    predictor: PredictorName,
+    /// The predictor: bp, rbf, ar, cv, ca or last.
+    #[arg(long, value_parser = parse_predictor)]
+    predictor: PredictorKind,
     /// The series, oldest first, comma-separated (one sample per round).
     #[arg(
         long,
@@ -99,7 +76,7 @@ pub fn predict(args: &PredictArgs) -> Result<(), Failure> {
         seed: args.seed,
         ..Settings::default()
     };
-    let kind = args.predictor.kind();
+    let kind = args.predictor;
     let predictions = kind
         .build(&settings)
         .predict(&history, args.steps)

@@ -13,13 +13,14 @@
 
 use ppide_geometry::{DVec2, rigid};
 use ppide_motion::MovingObstacle;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The largest distance any obstacle point moves within one sub-step of the judge, metres.
 pub const SUBSTEP_MOVE: f64 = 0.02;
 
 /// One collision: the robot was inside obstacle `obstacle` during a piece of its motion.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Collision {
     /// When (the start of the sub-step in which it was found), seconds.
     pub time: f64,

@@ -43,8 +43,8 @@ use ppide_astar::GridAstar;
 use ppide_geometry::{DVec2, World};
 use ppide_motion::Pose;
 use ppide_scene::DynamicProblem;
-use ppide_search::{PaperSearch, Planner, Visgraph};
-use serde::Serialize;
+use ppide_search::{PaperSearch, Planner, Visgraph, path_length};
+use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
 /// Which static planner runs each round.
@@ -77,7 +77,7 @@ impl PlannerChoice {
 }
 
 /// What the planner plans against each round.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Safety {
     /// The obstacles at their predicted pose at the end of the round (the paper).
@@ -142,12 +142,17 @@ pub struct RunReport {
 }
 
 /// One round of a trace: the input of the replay.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TraceRound {
     /// Round start time, s.
     pub t: f64,
     /// Robot position at the start of the round.
     pub robot: [f64; 2],
+    /// True obstacle poses at the start of the round: reference point x, y and heading.
+    pub poses: Vec<[f64; 3]>,
+    /// Predicted poses at the end of the round.
+    pub predicted_poses: Vec<[f64; 3]>,
     /// True obstacle vertices at the start of the round.
     pub obstacles: Vec<Vec<[f64; 2]>>,
     /// Predicted obstacle vertices at the end of the round.
@@ -163,7 +168,8 @@ pub struct TraceRound {
 }
 
 /// A whole run, round by round.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Trace {
     /// Workspace corners.
     pub workspace: [[f64; 2]; 2],
@@ -173,6 +179,18 @@ pub struct Trace {
     pub goal: [f64; 2],
     /// Which obstacles are segments (drawn as lines) rather than polygons.
     pub segments: Vec<bool>,
+    /// Each obstacle's vertices at t = 0.
+    pub shapes: Vec<Vec<[f64; 2]>>,
+    /// Each obstacle's reference point at t = 0 (poses move it from there).
+    pub origins: Vec<[f64; 2]>,
+    /// The safety mode of the run.
+    pub safety: Safety,
+    /// The planner's name.
+    pub planner: String,
+    /// The predictor's name.
+    pub predictor: String,
+    /// The round length, s.
+    pub round: f64,
     /// The rounds.
     pub rounds: Vec<TraceRound>,
     /// The robot's position at the end.
@@ -188,6 +206,12 @@ fn arr(p: DVec2) -> [f64; 2] {
 fn verts(o: &ppide_geometry::Obstacle) -> Vec<[f64; 2]> {
     o.vertices().iter().copied().map(arr).collect()
 }
+
+/// Keep following the rest of last round's plan while it is still valid in this round's world
+/// and at most this much longer (relative) than the new plan. Without it the paper's search,
+/// replanned from a slightly different point every round, can alternate between two routes
+/// round an obstacle forever (seen on 2 of 100 static scenes before this was added).
+pub const REPLAN_HYSTERESIS: f64 = 0.02;
 
 /// The piece of `path` (from its start) of length at most `d`, and whether it ends at the end.
 ///
@@ -260,6 +284,7 @@ pub fn run(problem: &DynamicProblem, cfg: &SimConfig, trace: bool) -> (RunReport
     let mut rounds = Vec::new();
     let mut per_round_plan = Vec::new();
     let (mut t, mut pos) = (0.0, problem.start);
+    let mut remaining: Option<Vec<DVec2>> = None;
     while !report.reached && t < problem.time_limit {
         report.rounds += 1;
         let now: Vec<Pose> = problem.obstacles.iter().map(|o| o.pose(t)).collect();
@@ -303,7 +328,14 @@ pub fn run(problem: &DynamicProblem, cfg: &SimConfig, trace: bool) -> (RunReport
 
         let clock = Instant::now();
         let used = swept_world.as_ref().unwrap_or(&snapshot);
-        let plan = planner.plan(used, pos, problem.goal);
+        let mut plan = planner.plan(used, pos, problem.goal);
+        if let (Ok(fresh), Some(old)) = (&plan, &remaining)
+            && old.first() == Some(&pos)
+            && path_length(old) <= fresh.length() * (1.0 + REPLAN_HYSTERESIS)
+            && used.path_defect(old).is_none()
+        {
+            plan = Ok(ppide_search::Plan::new(old.clone()));
+        }
         let micros = clock.elapsed().as_secs_f64() * 1e6;
         report.plan_micros += micros;
         per_round_plan.push(micros);
@@ -314,6 +346,14 @@ pub fn run(problem: &DynamicProblem, cfg: &SimConfig, trace: bool) -> (RunReport
             Ok(_) => (vec![pos], true),
             Err(_) => (vec![pos], false),
         };
+        // What is left of this round's plan, for the next round's hysteresis.
+        remaining = plan.as_ref().ok().and_then(|p| {
+            let stop = *moved.last()?;
+            let k = moved.len() - 1;
+            let mut rest = vec![stop];
+            rest.extend(p.path.iter().skip(k).copied().filter(|v| *v != stop));
+            (rest.len() >= 2).then_some(rest)
+        });
         let waited = plan.is_err();
         if waited {
             report.waits += 1;
@@ -348,9 +388,12 @@ pub fn run(problem: &DynamicProblem, cfg: &SimConfig, trace: bool) -> (RunReport
         }
         let dt = if reached { tau - t } else { t0 };
         if trace {
+            let pose = |p: &Pose| [p.position.x, p.position.y, p.heading];
             rounds.push(TraceRound {
                 t,
                 robot: arr(pos),
+                poses: now.iter().map(pose).collect(),
+                predicted_poses: next.iter().map(|p| pose(&p[0])).collect(),
                 obstacles: problem.obstacles.iter().map(|o| verts(&o.at(t))).collect(),
                 predicted: snapshot.obstacles().iter().map(verts).collect(),
                 swept: swept_world
@@ -390,6 +433,16 @@ pub fn run(problem: &DynamicProblem, cfg: &SimConfig, trace: bool) -> (RunReport
             .iter()
             .map(|o| matches!(o.base(), ppide_geometry::Obstacle::Linear(_)))
             .collect(),
+        shapes: problem.obstacles.iter().map(|o| verts(o.base())).collect(),
+        origins: problem
+            .obstacles
+            .iter()
+            .map(|o| arr(o.base().reference_point()))
+            .collect(),
+        safety: cfg.safety,
+        planner: cfg.planner.name().to_string(),
+        predictor: cfg.forecast.name().to_string(),
+        round: t0,
         rounds,
         end: arr(pos),
         end_time: t,

@@ -143,3 +143,30 @@ fn the_loop_is_deterministic_for_a_seed() {
         assert_eq!(ta, tb);
     }
 }
+
+#[test]
+fn replanning_does_not_livelock_between_two_routes() {
+    // Seed 79 with static obstacles: without hysteresis the paper's search, replanned from a
+    // new point every round, alternated between the routes above and below an obstacle and
+    // never arrived.
+    let s = generate(&GenParams {
+        obstacles: 10,
+        vertices: 50,
+        seed: 79,
+        size: 100.0,
+        max_obstacle_speed: Some(0.0),
+    })
+    .unwrap();
+    let p = s.validate_dynamic().unwrap();
+    let (r, _) = run(
+        &p,
+        &cfg(
+            PlannerChoice::Ppide { smooth: false },
+            Forecast::Oracle,
+            Safety::Swept,
+        ),
+        false,
+    );
+    assert!(r.reached, "{r:?}");
+    assert!(r.travel_time < 60.0, "{}", r.travel_time);
+}

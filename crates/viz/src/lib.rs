@@ -1,0 +1,33 @@
+//! Pictures of ppide runs, as strings: this crate builds SVG and HTML, the CLI writes them.
+//!
+//! - [`plan_svg`]: a workspace with its obstacles, start, goal and the path of every planner
+//!   asked for, each in its own colour with length and R in the legend (like the paper's
+//!   Fig. 1).
+//! - [`strip_svg`]: four representative states of a dynamic run side by side, earlier poses
+//!   dotted and the current path solid with nodes (the paper's Fig. 4).
+//! - [`replay_html`]: one self-contained HTML file (inline SVG and a small script; no network,
+//!   fonts or libraries) that replays a run with play/pause, a slider and a speed control.
+//! - [`plot`]: line plots and histograms for the tables.
+//!
+//! ```
+//! use ppide_geometry::{DVec2, Obstacle, Segment, Workspace, World};
+//! use ppide_viz::{PlannedPath, plan_svg};
+//!
+//! let ws = Workspace::new(DVec2::ZERO, DVec2::splat(10.0)).unwrap();
+//! let wall = Segment::new(DVec2::new(5.0, 2.0), DVec2::new(5.0, 8.0)).unwrap();
+//! let world = World::new(ws, vec![Obstacle::Linear(wall)]);
+//! let path = vec![DVec2::new(1.0, 5.0), DVec2::new(5.0, 8.0), DVec2::new(9.0, 5.0)];
+//! let svg = plan_svg("demo", &world, path[0], path[2], &[PlannedPath { name: "visgraph".into(), path }]);
+//! assert!(svg.starts_with("<svg") && svg.contains("visgraph"));
+//! ```
+//!
+//! Hand-built SVG rather than a plotting crate: the pictures are a few dozen elements whose
+//! exact form (classes, y-up coordinates, a scale bar, attributes the replay updates in place)
+//! matters more than a plotting crate's general axes, and it keeps the dependency list short.
+
+pub mod plot;
+mod replay;
+mod svg;
+
+pub use replay::{TraceError, TraceScenario, check_trace, replay_html, strip_svg};
+pub use svg::{PALETTE, PlannedPath, plan_svg};

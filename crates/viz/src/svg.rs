@@ -1,0 +1,262 @@
+//! Static pictures of a world and its planned paths.
+
+use ppide_geometry::{DVec2, Obstacle, World};
+use std::fmt::Write;
+
+/// Okabe-Ito colours: distinguishable with the common colour-vision deficiencies.
+pub const PALETTE: [&str; 7] = [
+    "#0072B2", "#E69F00", "#009E73", "#CC79A7", "#D55E00", "#56B4E9", "#000000",
+];
+
+/// One planner's path for the legend.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlannedPath {
+    /// The planner's name.
+    pub name: String,
+    /// The path.
+    pub path: Vec<DVec2>,
+}
+
+/// Escapes text for XML.
+pub(crate) fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Maps workspace metres to picture pixels, y up.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Frame {
+    pub min: DVec2,
+    pub max: DVec2,
+    pub scale: f64,
+    pub left: f64,
+    pub top: f64,
+}
+
+impl Frame {
+    pub fn new(min: DVec2, max: DVec2, width_px: f64, left: f64, top: f64) -> Frame {
+        Frame {
+            min,
+            max,
+            scale: width_px / (max.x - min.x),
+            left,
+            top,
+        }
+    }
+    pub fn x(&self, x: f64) -> f64 {
+        self.left + (x - self.min.x) * self.scale
+    }
+    pub fn y(&self, y: f64) -> f64 {
+        self.top + (self.max.y - y) * self.scale
+    }
+    pub fn width(&self) -> f64 {
+        (self.max.x - self.min.x) * self.scale
+    }
+    pub fn height(&self) -> f64 {
+        (self.max.y - self.min.y) * self.scale
+    }
+    pub fn pts(&self, pts: &[DVec2]) -> String {
+        let mut s = String::new();
+        for (k, p) in pts.iter().enumerate() {
+            if k > 0 {
+                s.push(' ');
+            }
+            let _ = write!(s, "{:.2},{:.2}", self.x(p.x), self.y(p.y));
+        }
+        s
+    }
+}
+
+/// A "nice" tick step for a span (1, 2 or 5 times a power of ten, about 5 ticks).
+pub(crate) fn tick_step(span: f64) -> f64 {
+    let raw = span / 5.0;
+    let p = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * p)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * p)
+}
+
+/// Axes with ticks in metres, and a scale bar.
+pub(crate) fn axes(out: &mut String, f: &Frame) {
+    let step = tick_step(f.max.x - f.min.x);
+    let _ = write!(
+        out,
+        r##"<g class="axes" font-size="11" fill="#333" stroke="#333">"##
+    );
+    let mut x = (f.min.x / step).ceil() * step;
+    while x <= f.max.x + 1e-9 {
+        let px = f.x(x);
+        let _ = write!(
+            out,
+            r#"<line x1="{px:.2}" y1="{:.2}" x2="{px:.2}" y2="{:.2}"/><text x="{px:.2}" y="{:.2}" text-anchor="middle" stroke="none">{}</text>"#,
+            f.y(f.min.y),
+            f.y(f.min.y) + 4.0,
+            f.y(f.min.y) + 16.0,
+            fmt_tick(x)
+        );
+        x += step;
+    }
+    let step_y = tick_step(f.max.y - f.min.y);
+    let mut y = (f.min.y / step_y).ceil() * step_y;
+    while y <= f.max.y + 1e-9 {
+        let py = f.y(y);
+        let _ = write!(
+            out,
+            r#"<line x1="{:.2}" y1="{py:.2}" x2="{:.2}" y2="{py:.2}"/><text x="{:.2}" y="{:.2}" text-anchor="end" stroke="none">{}</text>"#,
+            f.x(f.min.x) - 4.0,
+            f.x(f.min.x),
+            f.x(f.min.x) - 6.0,
+            py + 4.0,
+            fmt_tick(y)
+        );
+        y += step_y;
+    }
+    let _ = write!(
+        out,
+        r#"<text x="{:.2}" y="{:.2}" text-anchor="middle" stroke="none">x / m</text><text x="{:.2}" y="{:.2}" text-anchor="middle" stroke="none" transform="rotate(-90 {:.2} {:.2})">y / m</text>"#,
+        f.x(0.5 * (f.min.x + f.max.x)),
+        f.y(f.min.y) + 32.0,
+        f.x(f.min.x) - 34.0,
+        f.y(0.5 * (f.min.y + f.max.y)),
+        f.x(f.min.x) - 34.0,
+        f.y(0.5 * (f.min.y + f.max.y))
+    );
+    // Scale bar: one tick step, bottom right inside the workspace.
+    let (bx, by) = (f.x(f.max.x) - step * f.scale - 10.0, f.y(f.min.y) - 12.0);
+    let _ = write!(
+        out,
+        r#"<g class="scale-bar"><line x1="{bx:.2}" y1="{by:.2}" x2="{:.2}" y2="{by:.2}" stroke-width="3"/><text x="{:.2}" y="{:.2}" text-anchor="middle" stroke="none">{} m</text></g></g>"#,
+        bx + step * f.scale,
+        bx + 0.5 * step * f.scale,
+        by - 6.0,
+        fmt_tick(step)
+    );
+}
+
+pub(crate) fn fmt_tick(v: f64) -> String {
+    if (v - v.round()).abs() < 1e-9 {
+        format!("{}", v.round() as i64)
+    } else {
+        format!("{v}")
+    }
+}
+
+/// An obstacle as an SVG element with class `obstacle` (and `extra` attributes).
+pub(crate) fn obstacle_el(out: &mut String, f: &Frame, o: &Obstacle, index: usize, extra: &str) {
+    match o {
+        Obstacle::Linear(s) => {
+            let [a, b] = *s.ends();
+            let _ = write!(
+                out,
+                r##"<line class="obstacle segment" data-index="{index}" x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="#444" stroke-width="4" stroke-linecap="round" {extra}/>"##,
+                f.x(a.x),
+                f.y(a.y),
+                f.x(b.x),
+                f.y(b.y)
+            );
+        }
+        Obstacle::Planar(p) => {
+            let _ = write!(
+                out,
+                r##"<polygon class="obstacle polygon" data-index="{index}" points="{}" fill="#9a9a9a" stroke="#444" stroke-width="1" {extra}/>"##,
+                f.pts(p.vertices())
+            );
+        }
+    }
+}
+
+pub(crate) fn endpoints(out: &mut String, f: &Frame, start: DVec2, goal: DVec2) {
+    let _ = write!(
+        out,
+        r##"<circle class="start" cx="{:.2}" cy="{:.2}" r="6" fill="#009E73" stroke="#000"/><rect class="goal" x="{:.2}" y="{:.2}" width="12" height="12" fill="#D55E00" stroke="#000"/>"##,
+        f.x(start.x),
+        f.y(start.y),
+        f.x(goal.x) - 6.0,
+        f.y(goal.y) - 6.0
+    );
+}
+
+/// The picture of a plan: workspace, obstacles, start (circle), goal (square), and one path per
+/// planner in its own colour, with length and R in the legend.
+pub fn plan_svg(
+    title: &str,
+    world: &World,
+    start: DVec2,
+    goal: DVec2,
+    paths: &[PlannedPath],
+) -> String {
+    let ws = world.workspace();
+    let f = Frame::new(ws.min(), ws.max(), 640.0, 60.0, 40.0);
+    let legend_h = 22.0 * paths.len() as f64 + 10.0;
+    let (w, h) = (f.width() + 90.0, f.height() + 90.0 + legend_h);
+    let mut out = String::new();
+    let _ = write!(
+        out,
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="sans-serif"><title>{}</title><rect width="100%" height="100%" fill="#fff"/>"##,
+        esc(title)
+    );
+    let _ = write!(
+        out,
+        r#"<text x="{:.2}" y="24" font-size="16" font-weight="bold">{}</text>"#,
+        f.left,
+        esc(title)
+    );
+    let _ = write!(
+        out,
+        r##"<rect class="workspace" x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="#fafafa" stroke="#000"/>"##,
+        f.left,
+        f.top,
+        f.width(),
+        f.height()
+    );
+    axes(&mut out, &f);
+    for (i, o) in world.obstacles().iter().enumerate() {
+        obstacle_el(&mut out, &f, o, i, "");
+    }
+    let straight = start.distance(goal);
+    for (k, p) in paths.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        let dash = if k >= PALETTE.len() {
+            r#" stroke-dasharray="6 3""#
+        } else {
+            ""
+        };
+        let _ = write!(
+            out,
+            r#"<polyline class="plan" data-planner="{}" points="{}" fill="none" stroke="{colour}" stroke-width="2.5"{dash}/>"#,
+            esc(&p.name),
+            f.pts(&p.path)
+        );
+        for v in &p.path {
+            let _ = write!(
+                out,
+                r#"<circle cx="{:.2}" cy="{:.2}" r="3" fill="{colour}"/>"#,
+                f.x(v.x),
+                f.y(v.y)
+            );
+        }
+    }
+    endpoints(&mut out, &f, start, goal);
+    let ly = f.top + f.height() + 48.0;
+    for (k, p) in paths.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        let len: f64 = p.path.windows(2).map(|w| w[0].distance(w[1])).sum();
+        let r = if straight > 0.0 { len / straight } else { 1.0 };
+        let y = ly + 22.0 * k as f64;
+        let _ = write!(
+            out,
+            r#"<g class="legend"><line x1="{:.2}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="{colour}" stroke-width="3"/><text x="{:.2}" y="{:.2}" font-size="13">{}: length {len:.2} m, R = {r:.4}</text></g>"#,
+            f.left,
+            f.left + 30.0,
+            f.left + 38.0,
+            y + 4.0,
+            esc(&p.name)
+        );
+    }
+    out.push_str("</svg>\n");
+    out
+}
