@@ -25,6 +25,26 @@ fn ppide(args: &[&str], stdin: Option<&str>) -> Output {
     child.wait_with_output().unwrap()
 }
 
+/// A fresh directory for one test's files, removed when dropped.
+struct TempDir(std::path::PathBuf);
+
+impl TempDir {
+    fn new(name: &str) -> TempDir {
+        let dir = std::env::temp_dir().join(format!("ppide-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        TempDir(dir)
+    }
+    fn at(&self, file: &str) -> String {
+        self.0.join(file).to_str().unwrap().to_string()
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
 fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).unwrap()
 }
@@ -58,8 +78,8 @@ fn expect_error(scene: &str, code: i32, message: &str) {
 
 #[test]
 fn no_arguments_prints_the_comparison_table_and_writes_the_pictures() {
-    let dir = std::env::temp_dir().join(format!("ppide-default-{}", std::process::id()));
-    let o = ppide(&["--out", dir.to_str().unwrap()], None);
+    let dir = TempDir::new("default");
+    let o = ppide(&["--out", &dir.at("")], None);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     for name in ["paper ", "paper+smooth", "visgraph"] {
@@ -70,10 +90,12 @@ fn no_arguments_prints_the_comparison_table_and_writes_the_pictures() {
         "ppide-default-strip.svg",
         "ppide-default-replay.html",
     ] {
-        assert!(dir.join(file).exists(), "{file} not written");
+        assert!(
+            std::path::Path::new(&dir.at(file)).exists(),
+            "{file} not written"
+        );
         assert!(out.contains(file), "the output says where {file} is");
     }
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -101,11 +123,10 @@ fn plan_prints_one_json_object_with_the_documented_fields() {
 
 #[test]
 fn plan_reads_a_file_and_smooth_never_lengthens() {
-    let dir = std::env::temp_dir().join(format!("ppide-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("scene.json");
+    let dir = TempDir::new("plan");
+    let file = dir.at("scene.json");
     std::fs::write(&file, SCENE).unwrap();
-    let f = file.to_str().unwrap();
+    let f = file.as_str();
     let len = |args: &[&str]| -> f64 {
         let o = ppide(args, None);
         assert!(o.status.success(), "{}", stderr(&o));
@@ -119,7 +140,6 @@ fn plan_reads_a_file_and_smooth_never_lengthens() {
         smooth <= raw + 1e-9 && best <= smooth + 1e-9,
         "{raw} {smooth} {best}"
     );
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -354,18 +374,10 @@ fn simulate_a_generated_dynamic_scene_with_a_trace() {
     let v: serde_json::Value = serde_json::from_str(&scene).unwrap();
     assert!(v["obstacles"][0]["motion"]["type"].is_string());
     assert_eq!(v["robot"]["speed"], 3.0);
-    let dir = std::env::temp_dir().join(format!("ppide-sim-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let trace = dir.join("trace.json");
+    let dir = TempDir::new("sim");
+    let trace = dir.at("trace.json");
     let o = ppide(
-        &[
-            "simulate",
-            "-",
-            "--predictor",
-            "ar",
-            "--trace",
-            trace.to_str().unwrap(),
-        ],
+        &["simulate", "-", "--predictor", "ar", "--trace", &trace],
         Some(&scene),
     );
     assert!(o.status.success(), "{}", stderr(&o));
@@ -399,7 +411,6 @@ fn simulate_a_generated_dynamic_scene_with_a_trace() {
         b[k] = serde_json::Value::Null;
     }
     assert_eq!(a, b);
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -479,9 +490,8 @@ fn bench_summarises_and_prints_jsonl() {
 
 #[test]
 fn simulate_draws_and_replay_refuses_broken_or_foreign_traces() {
-    let dir = std::env::temp_dir().join(format!("ppide-replay-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let at = |name: &str| dir.join(name).to_str().unwrap().to_string();
+    let dir = TempDir::new("replay");
+    let at = |name: &str| dir.at(name);
     let generated = ppide(
         &[
             "gen",
@@ -571,24 +581,18 @@ fn simulate_draws_and_replay_refuses_broken_or_foreign_traces() {
         "{}",
         stderr(&o)
     );
-    assert!(!dir.join("x.html").exists(), "no broken page is written");
-    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(
+        !std::path::Path::new(&at("x.html")).exists(),
+        "no broken page is written"
+    );
 }
 
 #[test]
 fn plan_overlays_several_planners_in_one_svg() {
-    let dir = std::env::temp_dir().join(format!("ppide-svg-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let svg = dir.join("plan.svg");
+    let dir = TempDir::new("svg");
+    let svg = dir.at("plan.svg");
     let o = ppide(
-        &[
-            "plan",
-            "-",
-            "--planner",
-            "paper,visgraph",
-            "--svg",
-            svg.to_str().unwrap(),
-        ],
+        &["plan", "-", "--planner", "paper,visgraph", "--svg", &svg],
         Some(SCENE),
     );
     assert!(o.status.success(), "{}", stderr(&o));
@@ -596,5 +600,4 @@ fn plan_overlays_several_planners_in_one_svg() {
     let text = std::fs::read_to_string(&svg).unwrap();
     assert_eq!(text.matches("class=\"plan\"").count(), 2);
     assert_eq!(text.matches("class=\"obstacle").count(), 2);
-    std::fs::remove_dir_all(&dir).unwrap();
 }

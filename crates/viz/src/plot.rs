@@ -1,6 +1,6 @@
 //! Small SVG plots for the tables: lines (optionally log y) and histograms.
 
-use crate::svg::{PALETTE, esc, fmt_tick, tick_step};
+use crate::svg::{PALETTE, esc, fmt_tick, tick_step, ticks};
 use std::fmt::Write;
 
 /// One named series of (x, y) points.
@@ -58,8 +58,7 @@ pub fn line_plot(
         esc(title)
     );
     let sx = tick_step(x1 - x0);
-    let mut x = (x0 / sx).ceil() * sx;
-    while x <= x1 + 1e-9 {
+    for x in ticks(x0, x1, sx) {
         let _ = write!(
             out,
             r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#000"/><text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"##,
@@ -71,15 +70,13 @@ pub fn line_plot(
             top + h + 16.0,
             fmt_tick(x)
         );
-        x += sx;
     }
     let sy = tick_step(y1 - y0);
-    let mut y = (y0 / sy).ceil() * sy;
-    while y <= y1 + 1e-9 {
+    for y in ticks(y0, y1, sy) {
         let label = if log_y {
             format!("1e{}", fmt_tick(y))
         } else {
-            fmt_tick((y * 1e6).round() / 1e6)
+            fmt_tick(y)
         };
         let _ = write!(
             out,
@@ -91,7 +88,6 @@ pub fn line_plot(
             left - 6.0,
             py(y) + 4.0
         );
-        y += sy;
     }
     let _ = write!(
         out,

@@ -87,8 +87,7 @@ pub(crate) fn axes(out: &mut String, f: &Frame) {
         out,
         r##"<g class="axes" font-size="11" fill="#333" stroke="#333">"##
     );
-    let mut x = (f.min.x / step).ceil() * step;
-    while x <= f.max.x + 1e-9 {
+    for x in ticks(f.min.x, f.max.x, step) {
         let px = f.x(x);
         let _ = write!(
             out,
@@ -98,11 +97,9 @@ pub(crate) fn axes(out: &mut String, f: &Frame) {
             f.y(f.min.y) + 16.0,
             fmt_tick(x)
         );
-        x += step;
     }
     let step_y = tick_step(f.max.y - f.min.y);
-    let mut y = (f.min.y / step_y).ceil() * step_y;
-    while y <= f.max.y + 1e-9 {
+    for y in ticks(f.min.y, f.max.y, step_y) {
         let py = f.y(y);
         let _ = write!(
             out,
@@ -113,7 +110,6 @@ pub(crate) fn axes(out: &mut String, f: &Frame) {
             py + 4.0,
             fmt_tick(y)
         );
-        y += step_y;
     }
     let _ = write!(
         out,
@@ -138,11 +134,20 @@ pub(crate) fn axes(out: &mut String, f: &Frame) {
 }
 
 pub(crate) fn fmt_tick(v: f64) -> String {
-    if (v - v.round()).abs() < 1e-9 {
-        format!("{}", v.round() as i64)
-    } else {
-        format!("{v}")
-    }
+    // At most six decimals, trailing zeros dropped.
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.to_string() }
+}
+
+/// The ticks of [lo, hi] at multiples of `step`, computed as k·step rather than by repeated
+/// adding (0.2 added to 1.0 must not print as 1.2000000000000002).
+pub(crate) fn ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
+    let (k0, k1) = (
+        (lo / step - 1e-9).ceil() as i64,
+        (hi / step + 1e-9).floor() as i64,
+    );
+    (k0..=k1).map(|k| k as f64 * step).collect()
 }
 
 /// An obstacle as an SVG element with class `obstacle` (and `extra` attributes).
