@@ -45,6 +45,25 @@ impl Drop for TempDir {
     }
 }
 
+/// `ppide gen --dynamic` with these counts and seed, checked to succeed.
+fn gen_dynamic(obstacles: &str, vertices: &str, seed: &str) -> String {
+    let o = ppide(
+        &[
+            "gen",
+            "--obstacles",
+            obstacles,
+            "--vertices",
+            vertices,
+            "--seed",
+            seed,
+            "--dynamic",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    stdout(&o)
+}
+
 fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).unwrap()
 }
@@ -356,21 +375,8 @@ fn predict_bad_history_is_exit_code_2() {
 
 #[test]
 fn simulate_a_generated_dynamic_scene_with_a_trace() {
-    let generated = ppide(
-        &[
-            "gen",
-            "--obstacles",
-            "5",
-            "--vertices",
-            "20",
-            "--seed",
-            "2",
-            "--dynamic",
-        ],
-        None,
-    );
-    assert!(generated.status.success(), "{}", stderr(&generated));
-    let scene = stdout(&generated);
+    let generated = gen_dynamic("5", "20", "2");
+    let scene = generated;
     let v: serde_json::Value = serde_json::from_str(&scene).unwrap();
     assert!(v["obstacles"][0]["motion"]["type"].is_string());
     assert_eq!(v["robot"]["speed"], 3.0);
@@ -492,20 +498,8 @@ fn bench_summarises_and_prints_jsonl() {
 fn simulate_draws_and_replay_refuses_broken_or_foreign_traces() {
     let dir = TempDir::new("replay");
     let at = |name: &str| dir.at(name);
-    let generated = ppide(
-        &[
-            "gen",
-            "--obstacles",
-            "4",
-            "--vertices",
-            "14",
-            "--seed",
-            "5",
-            "--dynamic",
-        ],
-        None,
-    );
-    std::fs::write(at("d.json"), stdout(&generated)).unwrap();
+    let generated = gen_dynamic("4", "14", "5");
+    std::fs::write(at("d.json"), &generated).unwrap();
     let o = ppide(
         &[
             "simulate",
@@ -550,20 +544,8 @@ fn simulate_draws_and_replay_refuses_broken_or_foreign_traces() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).starts_with("error: trace: "), "{}", stderr(&o));
     assert_eq!(stderr(&o).lines().count(), 1);
-    let other = ppide(
-        &[
-            "gen",
-            "--obstacles",
-            "4",
-            "--vertices",
-            "14",
-            "--seed",
-            "6",
-            "--dynamic",
-        ],
-        None,
-    );
-    std::fs::write(at("other.json"), stdout(&other)).unwrap();
+    let other = gen_dynamic("4", "14", "6");
+    std::fs::write(at("other.json"), &other).unwrap();
     let o = ppide(
         &[
             "replay",
