@@ -375,8 +375,7 @@ fn predict_bad_history_is_exit_code_2() {
 
 #[test]
 fn simulate_a_generated_dynamic_scene_with_a_trace() {
-    let generated = gen_dynamic("5", "20", "2");
-    let scene = generated;
+    let scene = gen_dynamic("5", "20", "2");
     let v: serde_json::Value = serde_json::from_str(&scene).unwrap();
     assert!(v["obstacles"][0]["motion"]["type"].is_string());
     assert_eq!(v["robot"]["speed"], 3.0);

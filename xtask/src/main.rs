@@ -92,16 +92,10 @@ fn static_stats(args: &[String]) -> ExitCode {
     for (n, v) in [(10, 50), (50, 250)] {
         let problems: Vec<_> = (seed..seed + sims)
             .map(|s| {
-                generate(&GenParams {
-                    obstacles: n,
-                    vertices: v,
-                    seed: s,
-                    size: 100.0,
-                    max_obstacle_speed: None,
-                })
-                .expect("generator parameters are valid")
-                .validate()
-                .expect("generated scenes validate")
+                generate(&GenParams::new(n, v, s))
+                    .expect("generator parameters are valid")
+                    .validate()
+                    .expect("generated scenes validate")
             })
             .collect();
         let best: Vec<f64> = problems

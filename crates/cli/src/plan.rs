@@ -24,7 +24,7 @@ pub struct GenArgs {
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Side of the square workspace, in metres.
-    #[arg(long, default_value_t = 100.0)]
+    #[arg(long, default_value_t = ppide_scene::DEFAULT_SIZE)]
     size: f64,
     /// Give the obstacles random motions (and add robot, round and time-limit fields).
     #[arg(long)]

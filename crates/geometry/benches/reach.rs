@@ -18,16 +18,10 @@ fn splitmix(state: &mut u64) -> f64 {
 fn bench_reach(c: &mut Criterion) {
     let mut group = c.benchmark_group("reach");
     for (n, v) in [(10, 50), (50, 250)] {
-        let problem = generate(&GenParams {
-            obstacles: n,
-            vertices: v,
-            seed: 1,
-            size: 100.0,
-            max_obstacle_speed: None,
-        })
-        .unwrap()
-        .validate()
-        .unwrap();
+        let problem = generate(&GenParams::new(n, v, 1))
+            .unwrap()
+            .validate()
+            .unwrap();
         let mut s = 7u64;
         let queries: Vec<(DVec2, DVec2)> = (0..1000)
             .map(|_| {

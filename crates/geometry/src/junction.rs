@@ -183,11 +183,6 @@ impl Junction {
         self.rays.is_empty() && !self.solid
     }
 
-    /// The number of arcs (free or occupied) between rays.
-    pub fn arc_count(&self) -> usize {
-        self.rays.len()
-    }
-
     fn slot(&self, d: Dir) -> Slot {
         let k = self.rays.len();
         for (i, &r) in self.rays.iter().enumerate() {

@@ -13,16 +13,10 @@ use std::hint::black_box;
 fn bench_round(c: &mut Criterion) {
     let mut group = c.benchmark_group("round");
     for (n, v) in [(10, 50), (50, 250)] {
-        let p = generate(&GenParams {
-            obstacles: n,
-            vertices: v,
-            seed: 1,
-            size: 100.0,
-            max_obstacle_speed: Some(1.5),
-        })
-        .unwrap()
-        .validate_dynamic()
-        .unwrap();
+        let p = generate(&GenParams::new(n, v, 1).moving(1.5))
+            .unwrap()
+            .validate_dynamic()
+            .unwrap();
         let world = p.world_at(1.0);
         group.bench_function(format!("plan_ppide_{n}obs"), |b| {
             b.iter(|| {

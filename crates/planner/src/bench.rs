@@ -18,7 +18,7 @@ pub struct Setup {
 /// The default setup: a 100 m square and obstacles at up to half the robot's 3 m/s. Robot
 /// speed, round (1 s) and time limit (600 s) are the scenario defaults of `ppide-scene`.
 pub const SETUP: Setup = Setup {
-    size: 100.0,
+    size: ppide_scene::DEFAULT_SIZE,
     max_obstacle_speed: 1.5,
 };
 

@@ -116,14 +116,7 @@ fn without_times(mut r: RunReport) -> RunReport {
 
 #[test]
 fn the_loop_is_deterministic_for_a_seed() {
-    let s = generate(&GenParams {
-        obstacles: 10,
-        vertices: 50,
-        seed: 3,
-        size: 100.0,
-        max_obstacle_speed: Some(1.5),
-    })
-    .unwrap();
+    let s = generate(&GenParams::new(10, 50, 3).moving(1.5)).unwrap();
     let p = s.validate_dynamic().unwrap();
     for c in [
         cfg(
@@ -149,14 +142,7 @@ fn replanning_does_not_livelock_between_two_routes() {
     // Seed 79 with static obstacles: without hysteresis the paper's search, replanned from a
     // new point every round, alternated between the routes above and below an obstacle and
     // never arrived.
-    let s = generate(&GenParams {
-        obstacles: 10,
-        vertices: 50,
-        seed: 79,
-        size: 100.0,
-        max_obstacle_speed: Some(0.0),
-    })
-    .unwrap();
+    let s = generate(&GenParams::new(10, 50, 79).moving(0.0)).unwrap();
     let p = s.validate_dynamic().unwrap();
     let (r, _) = run(
         &p,

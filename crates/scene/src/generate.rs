@@ -25,6 +25,30 @@ pub struct GenParams {
     pub max_obstacle_speed: Option<f64>,
 }
 
+/// The default side of the square workspace, metres.
+pub const DEFAULT_SIZE: f64 = 100.0;
+
+impl GenParams {
+    /// `obstacles` static obstacles with `vertices` vertices in a [`DEFAULT_SIZE`] square.
+    pub fn new(obstacles: usize, vertices: usize, seed: u64) -> GenParams {
+        GenParams {
+            obstacles,
+            vertices,
+            seed,
+            size: DEFAULT_SIZE,
+            max_obstacle_speed: None,
+        }
+    }
+
+    /// The same, with random motions up to `max_speed` m/s.
+    pub fn moving(self, max_speed: f64) -> GenParams {
+        GenParams {
+            max_obstacle_speed: Some(max_speed),
+            ..self
+        }
+    }
+}
+
 /// Why the parameters cannot be met.
 #[derive(Debug, Clone, PartialEq)]
 pub enum GenError {
@@ -289,13 +313,7 @@ mod tests {
     use super::*;
 
     fn params(n: usize, v: usize, seed: u64) -> GenParams {
-        GenParams {
-            obstacles: n,
-            vertices: v,
-            seed,
-            size: 100.0,
-            max_obstacle_speed: None,
-        }
+        GenParams::new(n, v, seed)
     }
 
     #[test]

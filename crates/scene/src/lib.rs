@@ -33,7 +33,7 @@ mod model;
 #[cfg(feature = "proptest")]
 pub mod strategy;
 
-pub use generate::{DEFAULT_MAX_OBSTACLE_SPEED, GenError, GenParams, generate};
+pub use generate::{DEFAULT_MAX_OBSTACLE_SPEED, DEFAULT_SIZE, GenError, GenParams, generate};
 pub use model::{
     DEFAULT_ROUND, DEFAULT_SPEED, DEFAULT_TIME_LIMIT, DynamicProblem, Kind, MotionSpec, MotionType,
     ObstacleSpec, Problem, RobotSpec, Scenario, ScenarioError, WorkspaceSpec,

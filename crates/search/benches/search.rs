@@ -9,16 +9,10 @@ use std::hint::black_box;
 fn bench_search(c: &mut Criterion) {
     let mut group = c.benchmark_group("search");
     for (n, v) in [(10, 50), (50, 250)] {
-        let problem = generate(&GenParams {
-            obstacles: n,
-            vertices: v,
-            seed: 1,
-            size: 100.0,
-            max_obstacle_speed: None,
-        })
-        .unwrap()
-        .validate()
-        .unwrap();
+        let problem = generate(&GenParams::new(n, v, 1))
+            .unwrap()
+            .validate()
+            .unwrap();
         let planners: [(&str, Box<dyn Planner>); 3] = [
             ("paper", Box::new(PaperSearch { smooth: false })),
             ("paper_smooth", Box::new(PaperSearch { smooth: true })),
