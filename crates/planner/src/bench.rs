@@ -1,7 +1,7 @@
 //! Batches of random dynamic runs: `ppide bench` and Table 3.
 
 use crate::{RunReport, SimConfig, median, run};
-use ppide_scene::{GenError, GenParams, generate};
+use ppide_scene::{DynamicProblem, GenError, GenParams, generate};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -36,6 +36,28 @@ pub struct BatchRun {
     pub report: RunReport,
 }
 
+/// The scene of one batch run: `ppide gen --dynamic` with this seed and these counts, with
+/// the setup's robot radius.
+pub fn scene(
+    seed: u64,
+    obstacles: usize,
+    vertices: usize,
+    setup: Setup,
+) -> Result<DynamicProblem, GenError> {
+    let scenario = generate(&GenParams {
+        obstacles,
+        vertices,
+        seed,
+        size: setup.size,
+        max_obstacle_speed: Some(setup.max_obstacle_speed),
+    })?;
+    let mut problem = scenario.validate_dynamic().map_err(GenError::Invalid)?;
+    // The generator keeps 3 m around the start and goal free, so a robot of up to that radius
+    // fits there at t = 0.
+    problem.radius = setup.radius;
+    Ok(problem)
+}
+
 /// Runs `sims` scenarios (seeds `seed..seed + sims`) of `obstacles` obstacles and `vertices`
 /// vertices with every configuration, in parallel; `tick` is called after each run.
 pub fn batch(
@@ -49,20 +71,7 @@ pub fn batch(
 ) -> Result<Vec<Vec<BatchRun>>, GenError> {
     let problems = (seed..seed + sims)
         .into_par_iter()
-        .map(|s| {
-            let scenario = generate(&GenParams {
-                obstacles,
-                vertices,
-                seed: s,
-                size: setup.size,
-                max_obstacle_speed: Some(setup.max_obstacle_speed),
-            })?;
-            let mut problem = scenario.validate_dynamic().map_err(GenError::Invalid)?;
-            // The generator keeps 3 m around the start and goal free, so a robot of up to that
-            // radius fits there at t = 0.
-            problem.radius = setup.radius;
-            Ok((s, problem))
-        })
+        .map(|s| Ok((s, scene(s, obstacles, vertices, setup)?)))
         .collect::<Result<Vec<_>, GenError>>()?;
     Ok(configs
         .iter()
