@@ -1,0 +1,145 @@
+//! The reference in the simulation harness: it plans before the first round and then hands the
+//! harness each round's piece of the trajectory, so that the run is executed, judged, reported
+//! and traced exactly like PPIDE's.
+
+use crate::trajectory::round_motion;
+use crate::{NoTrajectory, Plan, Settings, plan};
+use ppide_geometry::DVec2;
+use ppide_planner::{
+    Controller, ControllerInfo, Decision, RoundRecord, RunReport, Safety, TimedPath, Trace,
+    run_with,
+};
+use ppide_scene::DynamicProblem;
+use serde::Serialize;
+use std::time::Instant;
+
+/// The controller: one per run. Without a trajectory it stands still and says the run is
+/// hopeless, so the harness stops after one round (`reached` false).
+pub struct Reference {
+    outcome: Result<Plan, NoTrajectory>,
+    margin: f64,
+    plan_micros: f64,
+    rounds: usize,
+}
+
+impl Reference {
+    /// Plans the problem (the compute time is reported in the first round).
+    pub fn new(problem: &DynamicProblem, settings: &Settings) -> Reference {
+        let clock = Instant::now();
+        let outcome = plan(problem, settings);
+        Reference {
+            outcome,
+            margin: settings.margin,
+            plan_micros: clock.elapsed().as_secs_f64() * 1e6,
+            rounds: 0,
+        }
+    }
+
+    /// The planned trajectory, or why there is none.
+    pub fn outcome(&self) -> Result<&Plan, &NoTrajectory> {
+        self.outcome.as_ref()
+    }
+
+    /// The planning compute time, µs.
+    pub fn plan_micros(&self) -> f64 {
+        self.plan_micros
+    }
+}
+
+impl Controller for Reference {
+    fn info(&self) -> ControllerInfo {
+        ControllerInfo {
+            planner: "spacetime".into(),
+            predictor: "oracle".into(),
+            // Its motion is checked at every instant against the obstacles' (true) trajectories.
+            safety: Safety::Timed,
+            margin: self.margin,
+            sensor_noise: 0.0,
+        }
+    }
+
+    fn decide(&mut self, problem: &DynamicProblem, t: f64, pos: DVec2) -> Decision {
+        let end = t + problem.round;
+        let micros = if self.rounds == 0 {
+            self.plan_micros
+        } else {
+            0.0
+        };
+        self.rounds += 1;
+        let (motion, path) = match &self.outcome {
+            Ok(p) => {
+                let s = p.motion.samples();
+                let mut path = vec![pos];
+                path.extend(s.iter().filter(|x| x.0 > t).map(|x| x.1));
+                path.dedup();
+                (round_motion(s, problem.goal, t, pos, end), path)
+            }
+            Err(_) => (TimedPath::wait(pos, t, end), Vec::new()),
+        };
+        Decision {
+            motion,
+            record: RoundRecord {
+                // It knows the future: its "prediction" is the truth.
+                predicted_poses: problem.obstacles.iter().map(|o| o.pose(end)).collect(),
+                regions: None,
+                path,
+            },
+            hopeless: self.outcome.is_err(),
+            plan_micros: micros,
+            round_micros: micros,
+            predict_micros: 0.0,
+            swept_fallbacks: 0,
+            implausible_predictions: 0,
+            unsafe_round: false,
+        }
+    }
+}
+
+/// One reference run through the harness.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReferenceRun {
+    /// The harness's report (planner "spacetime", predictor "oracle").
+    pub report: RunReport,
+    /// The planned arrival time, s, when there is a collision-free trajectory (then equal to
+    /// the report's `travel_time`).
+    pub reference_time: Option<f64>,
+    /// Why there is none, when there is none.
+    pub failure: Option<String>,
+    /// The planning compute time, µs (also the report's `plan_micros`).
+    pub plan_micros: f64,
+    /// What the search did, when it ran.
+    pub stats: Option<crate::Stats>,
+}
+
+impl ReferenceRun {
+    /// Whether the reference found a collision-free trajectory: a collision in this run could
+    /// have been avoided.
+    pub fn avoidable(&self) -> bool {
+        self.reference_time.is_some()
+    }
+}
+
+/// The reference with the default settings and `margin` (0 for the judge's rules alone),
+/// run through the harness.
+pub fn reference_run(problem: &DynamicProblem, margin: f64) -> ReferenceRun {
+    reference_run_with(problem, &Settings::with_margin(margin), false).0
+}
+
+/// The reference with any settings, run through the harness; with `trace`, every round too.
+pub fn reference_run_with(
+    problem: &DynamicProblem,
+    settings: &Settings,
+    trace: bool,
+) -> (ReferenceRun, Option<Trace>) {
+    let mut controller = Reference::new(problem, settings);
+    let (report, trace) = run_with(problem, &mut controller, trace);
+    let outcome = controller.outcome();
+    let run = ReferenceRun {
+        report,
+        reference_time: outcome.ok().map(|p| p.arrival),
+        failure: outcome.err().map(|e| e.to_string()),
+        plan_micros: controller.plan_micros(),
+        stats: outcome.ok().map(|p| p.stats),
+    };
+    (run, trace)
+}
