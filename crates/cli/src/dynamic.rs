@@ -5,7 +5,7 @@ use crate::plan::{display_name, load, write_file};
 use crate::predict::parse_predictor;
 use clap::{Args, ValueEnum};
 use ppide_astar::GridAstar;
-use ppide_planner::bench::{SETUP, Setup, batch, summarize};
+use ppide_planner::bench::{BatchRun, SETUP, Setup, batch, summarize};
 use ppide_planner::{Forecast, Safety, SimConfig, run};
 use ppide_predict::Settings;
 use ppide_search::PaperSearch;
@@ -19,6 +19,9 @@ pub enum DynPlanner {
     Ppide,
     /// Grid A*, every round.
     Astar,
+    /// The space-time reference: plans once with the true future of every obstacle (not a
+    /// real-time method; docs/reference.md).
+    Spacetime,
 }
 
 /// Parses `oracle` or a predictor name.
@@ -61,6 +64,13 @@ pub struct LoopArgs {
     /// A* cell size in metres (default: the workspace's longer side / 200).
     #[arg(long)]
     cell: Option<f64>,
+    /// The space-time reference's lattice spacing in metres (default: the workspace's longer
+    /// side / 400, 0.25 m on 100 m).
+    #[arg(long)]
+    reference_cell: Option<f64>,
+    /// The space-time reference's moves between lattice points: 8 or 16.
+    #[arg(long, default_value_t = 16)]
+    reference_moves: u8,
 }
 
 /// A non-negative finite number of metres, or the field's error.
@@ -75,6 +85,39 @@ fn metres(field: &str, x: f64) -> Result<f64, Failure> {
 }
 
 impl LoopArgs {
+    /// The space-time reference's settings with `margin`, checked against workspace `ws`.
+    fn reference_settings(
+        &self,
+        ws: &ppide_geometry::Workspace,
+        margin: f64,
+    ) -> Result<ppide_spacetime::Settings, Failure> {
+        let moves = match self.reference_moves {
+            8 => ppide_spacetime::Moves::Eight,
+            16 => ppide_spacetime::Moves::Sixteen,
+            _ => return Err(Failure::input("reference-moves: must be 8 or 16")),
+        };
+        if let Some(c) = self.reference_cell {
+            if !(c.is_finite() && c > 0.0) {
+                return Err(Failure::input("reference-cell: must be a positive number"));
+            }
+        }
+        let settings = ppide_spacetime::Settings {
+            margin: metres("margin", margin)?,
+            cell: self.reference_cell,
+            moves,
+        };
+        let points = settings.lattice_points(ws);
+        if points.is_nan() || points > ppide_spacetime::MAX_LATTICE_POINTS as f64 {
+            return Err(Failure::input(format!(
+                "reference-cell: a lattice of {} m cells has {points:e} points here, more than \
+                 the limit of {}",
+                settings.cell_on(ws),
+                ppide_spacetime::MAX_LATTICE_POINTS
+            )));
+        }
+        Ok(settings)
+    }
+
     /// The configuration, checked against a workspace of side lengths `extent` (the A* grid
     /// must fit [`ppide_astar::MAX_GRID_CELLS`]).
     fn config(&self, planner: DynPlanner, extent: [f64; 2]) -> Result<SimConfig, Failure> {
@@ -97,6 +140,10 @@ impl LoopArgs {
             return Err(Failure::input("horizon: must be from 2 to 10 rounds"));
         }
         let mut cfg = match planner {
+            // The reference is no round planner: `reference_settings` configures it.
+            DynPlanner::Spacetime => {
+                return Err(Failure::input("planner: spacetime is not a round planner"));
+            }
             DynPlanner::Ppide => SimConfig::with_planner(
                 Arc::new(PaperSearch {
                     smooth: self.smooth,
@@ -244,12 +291,26 @@ pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
         .validate_dynamic()
         .map_err(|e| Failure::input(e.to_string()))?;
     let extent = problem.workspace.max() - problem.workspace.min();
-    let cfg = args.common.config(args.planner, extent.to_array())?;
     let wants_trace = args.trace.is_some() || args.html.is_some() || args.svg.is_some();
-    if wants_trace {
-        check_trace_size(&problem)?;
-    }
-    let (report, trace) = run(&problem, &cfg, wants_trace);
+    let (report, trace) = if args.planner == DynPlanner::Spacetime {
+        // The reference keeps no margin unless asked: collision-free by the judge's rules.
+        let margin = args.common.margin.unwrap_or(0.0);
+        let settings = args.common.reference_settings(&problem.workspace, margin)?;
+        if wants_trace {
+            check_trace_size(&problem)?;
+        }
+        let (run, trace) = ppide_spacetime::reference_run_with(&problem, &settings, wants_trace);
+        if let Some(why) = &run.failure {
+            crate::warn(&format!("note: spacetime: {why}"));
+        }
+        (run.report, trace)
+    } else {
+        let cfg = args.common.config(args.planner, extent.to_array())?;
+        if wants_trace {
+            check_trace_size(&problem)?;
+        }
+        run(&problem, &cfg, wants_trace)
+    };
     if let Some(trace) = trace {
         if let Some(path) = &args.trace {
             write_file(path, &serde_json::to_string(&trace).unwrap_or_default())?;
@@ -279,9 +340,14 @@ pub struct BenchArgs {
     /// The first seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Planners to run (repeat or comma-separate; default both).
+    /// Planners to run (repeat or comma-separate; default ppide and astar).
     #[arg(long, value_enum, value_delimiter = ',')]
     planner: Vec<DynPlanner>,
+    /// Also run the space-time reference (margin 0) on every scene: JSON lines gain
+    /// `reference_time` and `avoidable`, the summary the time ratios and the collisions in
+    /// avoidable runs (docs/reference.md).
+    #[arg(long)]
+    reference: bool,
     #[command(flatten)]
     common: LoopArgs,
     /// The fastest an obstacle moves, m/s.
@@ -319,10 +385,12 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
     };
     let configs = planners
         .iter()
+        .filter(|p| **p != DynPlanner::Spacetime)
         .map(|p| args.common.config(*p, [SETUP.size; 2]))
         .collect::<Result<Vec<_>, _>>()?;
+    let references = References::new(args, &planners)?;
     let bar = std::io::stderr().is_terminal().then(|| {
-        let b = indicatif::ProgressBar::new(args.sims * configs.len() as u64);
+        let b = indicatif::ProgressBar::new(args.sims * (configs.len() + references.jobs()) as u64);
         b.set_style(
             indicatif::ProgressStyle::with_template(
                 "{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
@@ -346,7 +414,7 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
             "radius: at most {MAX_BENCH_RADIUS} m (the room kept free around the start and goal)"
         )));
     }
-    let results = batch(
+    let round_results = batch(
         args.sims,
         args.seed,
         args.obstacles,
@@ -356,13 +424,23 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
         &tick,
     )
     .map_err(|e| Failure::input(e.to_string()))?;
+    let (spacetime, yardstick) = references.run(args, setup, &tick)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
+    // Every planner's runs, in the order asked for.
+    let mut round_results = round_results.into_iter();
+    let results: Vec<Vec<BatchRun>> = planners
+        .iter()
+        .map(|p| match p {
+            DynPlanner::Spacetime => spacetime.iter().map(|r| r.batch_run()).collect(),
+            _ => round_results.next().unwrap_or_default(),
+        })
+        .collect();
     if args.jsonl {
         for runs in &results {
             for r in runs {
-                out!("{}", serde_json::to_string(r).unwrap_or_default());
+                out!("{}", jsonl_line(r, yardstick.as_deref()));
             }
         }
         return Ok(());
@@ -377,7 +455,7 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
         args.seed + args.sims - 1
     );
     out!(
-        "{:<7} {:<7} {:<9} {:>8} {:>9} {:>10} {:>9} {:>7} {:>7} {:>7} {:>9} {:>10} {:>10}",
+        "{:<9} {:<7} {:<9} {:>8} {:>9} {:>10} {:>9} {:>7} {:>7} {:>7} {:>9} {:>10} {:>10}",
         "planner",
         "predict",
         "safety",
@@ -395,7 +473,7 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
     for runs in &results {
         let s = summarize(runs);
         out!(
-            "{:<7} {:<7} {:<9} {:>7.1}% {:>8.1}% {:>10} {:>9.3} {:>7} {:>7.4} {:>7.4} {:>9.1} {:>10.1} {:>10.1}",
+            "{:<9} {:<7} {:<9} {:>7.1}% {:>8.1}% {:>10} {:>9.3} {:>7} {:>7.4} {:>7.4} {:>9.1} {:>10.1} {:>10.1}",
             s.planner,
             s.predictor,
             s.safety,
@@ -409,6 +487,144 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
             s.mean_travel_time,
             s.median_round_plan_micros,
             s.median_round_micros
+        );
+    }
+    if let Some(refs) = &yardstick {
+        print_yardstick(&results, refs)?;
+    }
+    Ok(())
+}
+
+/// The space-time reference runs a bench needs: as a planner of its own (`--planner
+/// spacetime`, with `--margin`), and as the yardstick (`--reference`, margin 0). When both
+/// have the same settings they are one batch.
+struct References {
+    planner: Option<ppide_spacetime::Settings>,
+    yardstick: Option<ppide_spacetime::Settings>,
+}
+
+impl References {
+    fn new(args: &BenchArgs, planners: &[DynPlanner]) -> Result<References, Failure> {
+        let ws = ppide_geometry::Workspace::new(
+            ppide_geometry::DVec2::ZERO,
+            ppide_geometry::DVec2::splat(SETUP.size),
+        )
+        .map_err(|e| Failure::input(e.to_string()))?;
+        let planner = planners
+            .contains(&DynPlanner::Spacetime)
+            .then(|| {
+                args.common
+                    .reference_settings(&ws, args.common.margin.unwrap_or(0.0))
+            })
+            .transpose()?;
+        let yardstick = args
+            .reference
+            .then(|| args.common.reference_settings(&ws, 0.0))
+            .transpose()?;
+        Ok(References { planner, yardstick })
+    }
+
+    /// Batches of reference runs to make.
+    fn jobs(&self) -> usize {
+        match (self.planner, self.yardstick) {
+            (Some(a), Some(b)) if a == b => 1,
+            (a, b) => usize::from(a.is_some()) + usize::from(b.is_some()),
+        }
+    }
+
+    /// The planner's runs (empty if not asked for) and the yardstick's (if asked for).
+    #[allow(clippy::type_complexity)]
+    fn run(
+        &self,
+        args: &BenchArgs,
+        setup: Setup,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<
+        (
+            Vec<ppide_spacetime::SeededReference>,
+            Option<Vec<ppide_spacetime::SeededReference>>,
+        ),
+        Failure,
+    > {
+        let go = |settings: &ppide_spacetime::Settings| {
+            ppide_spacetime::reference_batch(
+                args.sims,
+                args.seed,
+                (args.obstacles, args.vertices),
+                setup,
+                settings,
+                tick,
+            )
+            .map_err(|e| Failure::input(e.to_string()))
+        };
+        let planner = self.planner.as_ref().map(go).transpose()?;
+        let yardstick = match (&self.yardstick, &planner) {
+            (Some(y), Some(p)) if Some(*y) == self.planner => Some(p.clone()),
+            (Some(y), _) => Some(go(y)?),
+            (None, _) => None,
+        };
+        Ok((planner.unwrap_or_default(), yardstick))
+    }
+}
+
+/// A run's JSON line; with the yardstick, plus `reference_time` and `avoidable`.
+fn jsonl_line(r: &BatchRun, refs: Option<&[ppide_spacetime::SeededReference]>) -> String {
+    let mut v = serde_json::to_value(r).unwrap_or_default();
+    if let Some(y) = refs.and_then(|refs| refs.iter().find(|x| x.seed == r.seed)) {
+        let y = y.yardstick();
+        v["reference_time"] = serde_json::json!(y.reference_time);
+        v["avoidable"] = serde_json::json!(y.avoidable);
+    }
+    v.to_string()
+}
+
+/// The yardstick's summary: how often the reference found a trajectory, and every planner's
+/// travel time against it and collisions in avoidable runs.
+fn print_yardstick(
+    results: &[Vec<BatchRun>],
+    refs: &[ppide_spacetime::SeededReference],
+) -> Result<(), Failure> {
+    let found = refs.iter().filter(|r| r.run.avoidable()).count();
+    let mut micros: Vec<f64> = refs.iter().map(|r| r.run.plan_micros).collect();
+    micros.sort_by(f64::total_cmp);
+    out!(
+        "reference (spacetime, margin 0): a collision-free trajectory in {found} of {} runs; \
+         plan time median {:.1} ms, max {:.1} ms",
+        refs.len(),
+        ppide_planner::median(&micros) / 1e3,
+        micros.last().copied().unwrap_or(0.0) / 1e3
+    );
+    for r in refs.iter().filter(|r| !r.run.avoidable()) {
+        out!(
+            "  seed {}: {}",
+            r.seed,
+            r.run.failure.as_deref().unwrap_or("")
+        );
+    }
+    out!(
+        "{:<9} {:<7} {:<9} {:>8} {:>14} {:>12} {:>20} {:>16}",
+        "planner",
+        "predict",
+        "safety",
+        "compared",
+        "time/ref mean",
+        "median",
+        "collisions avoidable",
+        "collisions other"
+    );
+    for runs in results {
+        let c = ppide_spacetime::compare(runs, refs);
+        let s = summarize(runs);
+        out!(
+            "{:<9} {:<7} {:<9} {:>8} {:>14.4} {:>12.4} {:>20} {:>16}",
+            s.planner,
+            s.predictor,
+            s.safety,
+            c.compared,
+            c.mean_time_ratio,
+            c.median_time_ratio,
+            c.collisions_avoidable,
+            c.collisions_other
         );
     }
     Ok(())
