@@ -1,6 +1,8 @@
 //! Safe intervals: the times at which a vertex is clear of every true obstacle by a radius
-//! `r` (the clearance the robot needs plus half the longest edge), computed lazily, the first
-//! time the search reaches a vertex.
+//! `r` (the clearance the robot needs plus half the longest edge, or for the start, where the
+//! robot only waits before its join to the lattice is checked continuously, the clearance
+//! alone), computed lazily, the first time the search reaches a vertex. The goal needs none:
+//! arriving ends the run.
 //!
 //! The distance from a fixed point to an obstacle changes no faster than the obstacle's
 //! fastest point moves (`MovingObstacle::max_vertex_speed`, spin included). So one distance
@@ -18,6 +20,7 @@
 use crate::lattice::{Lattice, Vertex};
 use ppide_geometry::{DVec2, Obstacle};
 use ppide_motion::MovingObstacle;
+use ppide_motion::clearance::{Check, check};
 
 /// The smallest spatial step of the stepping, m: a blocked interval may be that much (in
 /// obstacle motion) longer at each end than the truth.
@@ -25,6 +28,11 @@ pub const QUANTUM: f64 = 0.01;
 
 /// The same for the block windows, which only filter: coarser is cheaper and still sound.
 const BLOCK_QUANTUM: f64 = 0.1;
+
+/// The most distance queries one point makes for one obstacle window; past it the rest of the
+/// window counts as blocked (sound, and unreachable on validated scenarios but for obstacles
+/// hundreds of times faster than Table 3's).
+pub const MAX_STEPS: u64 = 100_000;
 
 /// Lattice points per block side.
 pub const BLOCK: usize = 8;
@@ -117,9 +125,17 @@ fn blocked(
         }
         return 1;
     }
+    if !body.vmax.is_finite() {
+        push_merged(out, (t0, t1));
+        return 0;
+    }
     let tau = quantum / body.vmax;
     let (mut t, mut steps) = (t0, 0);
     while t <= t1 {
+        if steps >= MAX_STEPS {
+            push_merged(out, (t, t1));
+            break;
+        }
         let d = body.distance(o, u, t);
         steps += 1;
         if d >= r + quantum {
@@ -132,6 +148,26 @@ fn blocked(
         t += step;
     }
     steps
+}
+
+/// Whether the robot moving straight from `a` at `t0` to `b` at `t1` stays at least `need`
+/// from every obstacle: the continuous check the judge uses, made conservative (a sub-stepped
+/// distance loses a sub-step's motion), so that the judge can only agree.
+pub(crate) fn clear(
+    obstacles: &[MovingObstacle],
+    need: f64,
+    (a, b): (DVec2, DVec2),
+    (t0, t1): Span,
+) -> bool {
+    let c = Check {
+        need,
+        cap: need,
+        step: ppide_planner::SUBSTEP_MOVE,
+        conservative: true,
+    };
+    obstacles
+        .iter()
+        .all(|o| check(o, a, b, t0, t1, &c).first_below.is_none())
 }
 
 /// A block's window: obstacle `obstacle` may come near a point of the block during `span`.
@@ -147,7 +183,9 @@ pub(crate) struct Field<'a> {
     obstacles: &'a [MovingObstacle],
     bodies: Vec<Body>,
     lattice: &'a Lattice,
-    /// The clearance a vertex must have, m.
+    /// The clearance the robot needs, m.
+    need: f64,
+    /// The clearance a lattice vertex must have, m.
     r: f64,
     horizon: f64,
     speed: f64,
@@ -167,11 +205,12 @@ pub(crate) struct Field<'a> {
 }
 
 impl<'a> Field<'a> {
-    /// The field for a robot that needs clearance `r` at the vertices, up to `horizon` seconds.
+    /// The field for a robot that needs clearance `need`, with lattice vertices that need `r`,
+    /// up to `horizon` seconds.
     pub fn new(
         obstacles: &'a [MovingObstacle],
         lattice: &'a Lattice,
-        r: f64,
+        (need, r): (f64, f64),
         horizon: f64,
         speed: f64,
     ) -> Field<'a> {
@@ -181,6 +220,7 @@ impl<'a> Field<'a> {
             obstacles,
             bodies: obstacles.iter().map(|o| Body::new(o, horizon)).collect(),
             lattice,
+            need,
             r,
             horizon,
             speed,
@@ -265,19 +305,21 @@ impl<'a> Field<'a> {
                     );
                 }
             }
-            None => {
+            None if v == self.lattice.start() => {
                 for (o, body) in self.obstacles.iter().zip(&self.bodies) {
                     self.queries += blocked(
                         body,
                         o,
                         u,
-                        self.r,
+                        self.need,
                         (from, self.horizon),
                         QUANTUM,
                         &mut blocked_spans,
                     );
                 }
             }
+            // The goal: the join into it is checked continuously, and then the run is over.
+            None => {}
         }
         blocked_spans.sort_by(|a, b| a.0.total_cmp(&b.0));
         let first = self.intervals.len() as u32;
@@ -305,6 +347,13 @@ impl<'a> Field<'a> {
     /// A state's safe interval.
     pub fn interval(&self, state: u32) -> Span {
         self.intervals[state as usize]
+    }
+
+    /// Whether the robot moving straight from `a` at `t0` to `b` at `t1` keeps the clearance
+    /// it needs from every obstacle ([`clear`]).
+    pub fn edge_clear(&mut self, a: DVec2, b: DVec2, t0: f64, t1: f64) -> bool {
+        self.queries += self.obstacles.len() as u64;
+        clear(self.obstacles, self.need, (a, b), (t0, t1))
     }
 
     /// States defined so far.
@@ -388,7 +437,7 @@ mod tests {
         )
         .unwrap();
         let obstacles = [wall_moving_right()];
-        let mut field = Field::new(&obstacles, &lattice, 0.5, 30.0, 1.0);
+        let mut field = Field::new(&obstacles, &lattice, (0.5, 0.5), 30.0, 1.0);
         // The lattice point (5, 5): column 10, row 10. The robot cannot be there before 5 s
         // less one longest edge (0.707 m at 1 m/s), so its intervals start then; the wall
         // passes from 4.5 s to 5.5 s.

@@ -11,13 +11,16 @@
 //! of [`Settings::cell`] metres (default: the workspace's longer side / 400, 0.25 m on Table
 //! 3's 100 m scenes), 16-connected by default ([`Moves`]), with the exact start and goal joined
 //! to the lattice points near them. The robot moves at v0 along edges and may wait at any
-//! vertex for any real time. A vertex is safe when every obstacle is at least the robot's
-//! radius + margin + [`CLEARANCE_SLACK`] plus half the longest edge away, which makes every move
-//! between safe vertices safe (`sipp`); safe intervals come from the obstacles' closed-form
-//! motions with a distance bound (`field`). The result is optimal on the lattice within
-//! those rules (resolution-optimal: the gap to the continuous optimum shrinks with the cell,
-//! docs/reference.md measures it), and the trajectory returned has passed the collision judge
-//! round by round, exactly as the harness will execute it.
+//! vertex for any real time. A lattice point is safe when every obstacle is at least the
+//! robot's radius + margin + [`CLEARANCE_SLACK`] plus half the longest edge away, which makes
+//! every move between safe points safe (`sipp`); safe intervals come from the obstacles'
+//! closed-form motions with a distance bound (`field`); the joins of the start and goal are
+//! checked continuously. SIPP returns the earliest arrival on the lattice under these rules. A
+//! greedy any-angle pass (`shorten`) then straightens it wherever the continuous check allows,
+//! never arriving anywhere later than the lattice trajectory, so the arrival only improves
+//! ([`Plan::lattice_arrival`] keeps the lattice's). The trajectory returned has passed the
+//! collision judge round by round, exactly as the harness will execute it. How far above the
+//! continuous optimum it can be is measured in docs/reference.md.
 //!
 //! - [`plan`]: the trajectory ([`Plan`]) or why there is none ([`NoTrajectory`]).
 //! - [`Reference`]: the controller that replays it; [`reference_run`] runs it in the harness.
@@ -36,7 +39,8 @@
 //! }"#).unwrap();
 //! let problem = scenario.validate_dynamic().unwrap();
 //! let found = plan(&problem, &Settings::default()).unwrap();
-//! assert!(found.arrival > 36.0 / 3.0 + 0.1, "it cannot drive straight through");
+//! // Never faster than the straight line at v0, never slower than the lattice's optimum.
+//! assert!(36.0 / 3.0 <= found.arrival && found.arrival <= found.lattice_arrival);
 //! let run = reference_run(&problem, 0.0);
 //! assert!(run.report.reached && run.report.collisions == 0);
 //! assert_eq!(run.reference_time, Some(found.arrival));
@@ -50,13 +54,16 @@ mod batch;
 mod controller;
 mod field;
 mod lattice;
+mod shorten;
 mod sipp;
 mod trajectory;
 
 pub use batch::{Comparison, SeededReference, Yardstick, compare, reference_batch};
 pub use controller::{Reference, ReferenceRun, reference_run, reference_run_with};
-pub use field::{BLOCK, QUANTUM};
+pub use field::{BLOCK, MAX_STEPS, QUANTUM};
 pub use lattice::Moves;
+pub use shorten::LOOKAHEAD;
+pub use sipp::{JOIN_STEP, MAX_JOIN_TRIALS};
 
 use lattice::Lattice;
 use ppide_geometry::{DVec2, Workspace};
@@ -145,6 +152,8 @@ pub struct Plan {
     pub motion: TimedPath,
     /// When it reaches the goal, s.
     pub arrival: f64,
+    /// When the lattice trajectory, before the any-angle pass, reaches it, s.
+    pub lattice_arrival: f64,
     /// What the search did.
     pub stats: Stats,
 }
@@ -169,8 +178,8 @@ pub struct Stats {
 /// Why there is no trajectory.
 #[derive(Debug, Clone, PartialEq)]
 pub enum NoTrajectory {
-    /// At t = 0 an obstacle is closer to the start than the clearance a lattice vertex needs
-    /// (radius + margin + slack + half the longest edge).
+    /// At t = 0 an obstacle is closer to the start than the robot's radius + margin +
+    /// [`CLEARANCE_SLACK`].
     StartBlocked,
     /// No lattice trajectory reaches the goal by the time limit.
     Unreachable {
@@ -203,7 +212,8 @@ impl fmt::Display for NoTrajectory {
         match self {
             NoTrajectory::StartBlocked => write!(
                 f,
-                "an obstacle is within the lattice's clearance of the start at t = 0"
+                "an obstacle is within the robot's radius + margin + {CLEARANCE_SLACK} m of the \
+                 start at t = 0"
             ),
             NoTrajectory::Unreachable { time_limit } => write!(
                 f,
@@ -246,6 +256,7 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
         return Ok(Plan {
             motion: TimedPath::from_samples(vec![(0.0, problem.start)]),
             arrival: 0.0,
+            lattice_arrival: 0.0,
             stats,
         });
     }
@@ -265,7 +276,13 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
         .max(MIN_FIRST_HORIZON)
         .min(problem.time_limit);
     loop {
-        let mut field = field::Field::new(&problem.obstacles, &lattice, r, horizon, problem.speed);
+        let mut field = field::Field::new(
+            &problem.obstacles,
+            &lattice,
+            (need, r),
+            horizon,
+            problem.speed,
+        );
         let bounds = sipp::Bounds {
             horizon,
             max_expansions: MAX_EXPANSIONS,
@@ -277,7 +294,7 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
         stats.states = field.states();
         stats.queries += field.queries;
         match outcome {
-            sipp::Outcome::Found(hops) => return finish(problem, &lattice, &hops, stats),
+            sipp::Outcome::Found(hops) => return finish(problem, &lattice, &hops, need, stats),
             sipp::Outcome::StartBlocked => return Err(NoTrajectory::StartBlocked),
             sipp::Outcome::Limit => return Err(NoTrajectory::WorkLimit { expansions }),
             sipp::Outcome::Exhausted if horizon >= problem.time_limit => {
@@ -290,26 +307,40 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
     }
 }
 
-/// The samples of a solution, judged as the harness will execute them.
+/// The trajectory of a solution, shortened, and judged as the harness will execute it (the
+/// lattice trajectory itself if the shortened one were refused).
 fn finish(
     problem: &DynamicProblem,
     lattice: &Lattice,
     hops: &[sipp::Hop],
+    need: f64,
     stats: Stats,
 ) -> Result<Plan, NoTrajectory> {
-    let samples = samples(lattice, hops);
-    let arrival = hops.last().map_or(0.0, |h| h.arrive);
-    match trajectory::verdict(problem, &samples) {
-        Verdict::Clear => Ok(Plan {
-            motion: TimedPath::from_samples(samples),
-            arrival,
-            stats,
-        }),
-        Verdict::Collision(time, obstacle) => Err(NoTrajectory::Rejected { time, obstacle }),
-        Verdict::Late => Err(NoTrajectory::Unreachable {
-            time_limit: problem.time_limit,
-        }),
+    let coarse = samples(lattice, hops);
+    let lattice_arrival = hops.last().map_or(0.0, |h| h.arrive);
+    let short = shorten::shorten(&problem.obstacles, need, problem.speed, &coarse);
+    let mut refusal = None;
+    for s in [short, coarse] {
+        match trajectory::verdict(problem, &s) {
+            Verdict::Clear => {
+                return Ok(Plan {
+                    arrival: s[s.len() - 1].0,
+                    motion: TimedPath::from_samples(s),
+                    lattice_arrival,
+                    stats,
+                });
+            }
+            Verdict::Collision(time, obstacle) => {
+                refusal.get_or_insert(NoTrajectory::Rejected { time, obstacle });
+            }
+            Verdict::Late => {
+                refusal.get_or_insert(NoTrajectory::Unreachable {
+                    time_limit: problem.time_limit,
+                });
+            }
+        }
     }
+    Err(refusal.unwrap_or(NoTrajectory::StartBlocked))
 }
 
 /// The timed samples of the hops: wait where the robot is, then move. A run of equal lattice

@@ -1,13 +1,16 @@
 //! Safe interval path planning (Phillips and Likhachev, ICRA 2011) on the lattice: A* over
 //! states (vertex, safe interval), each reached as early as possible, with waiting allowed.
 //!
-//! A move along an edge of length L takes L / v0. The robot spends the first half of it within
-//! L / 2 of the vertex it leaves and the second half within L / 2 of the one it reaches; the
-//! field gives vertex intervals for a clearance of the robot's need plus half the longest
-//! edge, so a move is safe when the vertex left is safe until the half-way time and the vertex
-//! reached is safe from then until the arrival. Within those rules the search is exact in
-//! time: it returns the earliest arrival at the goal on the lattice (the heuristic, the
-//! straight-line distance over v0, is consistent).
+//! A move along an edge of length L takes L / v0. Between lattice points, the robot spends the
+//! first half of it within L / 2 of the vertex it leaves and the second half within L / 2 of
+//! the one it reaches; the field gives lattice intervals for a clearance of the robot's need
+//! plus half the longest edge, so a move is safe when the vertex left is safe until the
+//! half-way time and the vertex reached is safe from then until the arrival. Within those rules
+//! the search is exact in time. The joins of the start and the goal to the lattice are checked
+//! continuously instead (`Field::edge_clear`), for departures every [`JOIN_STEP`] seconds from
+//! the earliest: the start then only needs the robot's own clearance while it waits, and the
+//! goal none. The search returns the earliest arrival at the goal on the lattice (the
+//! heuristic, the straight-line distance over v0, is consistent).
 
 use crate::field::Field;
 use crate::lattice::{Lattice, Vertex};
@@ -37,6 +40,12 @@ pub(crate) struct Hop {
     /// When it arrived here.
     pub arrive: f64,
 }
+
+/// The spacing of the departure times tried on a join of the start or goal, s.
+pub const JOIN_STEP: f64 = 0.02;
+
+/// The most departure times tried on one join into one safe interval.
+pub const MAX_JOIN_TRIALS: usize = 500;
 
 /// The bounds on one search.
 #[derive(Debug, Clone, Copy)]
@@ -108,14 +117,20 @@ pub(crate) fn search(
         }
         lattice.neighbours(v, &mut next);
         for &(w, len) in &next {
-            expand(
-                field,
-                &mut book,
-                &mut open,
-                (s, w, len / speed),
-                h(w),
-                bounds.horizon,
-            );
+            let edge = (s, w, len / speed);
+            if lattice.coords(v).is_some() && lattice.coords(w).is_some() {
+                expand(field, &mut book, &mut open, edge, h(w), bounds.horizon);
+            } else {
+                let ends = (lattice.position(v), lattice.position(w));
+                join(
+                    field,
+                    &mut book,
+                    &mut open,
+                    edge,
+                    ends,
+                    (h(w), bounds.horizon),
+                );
+            }
         }
     }
     (Outcome::Exhausted, expansions)
@@ -159,6 +174,52 @@ fn expand(
         book.parent[i] = s;
         book.depart[i] = depart;
         open.push(key(arrive + hw, arrive, state));
+    }
+}
+
+/// Pushes every state of `w` reachable from state `s` over a join of the start or goal, from
+/// `a` to `b`, taking `tau` seconds: the earliest departure tried that the continuous check
+/// clears, for each of w's intervals.
+fn join(
+    field: &mut Field<'_>,
+    book: &mut Book,
+    open: &mut BinaryHeap<Key>,
+    (s, w, tau): (u32, Vertex, f64),
+    (a, b): (ppide_geometry::DVec2, ppide_geometry::DVec2),
+    (hw, horizon): (f64, f64),
+) {
+    let (t, end) = (book.g[s as usize], field.interval(s).1);
+    let (first, count) = {
+        let (first, spans) = field.safe(w);
+        let k0 = spans.partition_point(|iv| iv.1 < t + tau);
+        (first + k0 as u32, spans.len() - k0)
+    };
+    book.grow(field.states());
+    for state in first..first + count as u32 {
+        let (a2, b2) = field.interval(state);
+        let i = state as usize;
+        let earliest = t.max(a2 - tau);
+        if earliest > end || earliest + tau + hw > horizon {
+            break;
+        }
+        if book.closed[i] || book.g[i] <= earliest + tau {
+            continue;
+        }
+        // Wait at v (safe until `end`) and arrive within w's interval.
+        let last = end.min(b2 - tau);
+        let found = (0..MAX_JOIN_TRIALS)
+            .map(|k| earliest + k as f64 * JOIN_STEP)
+            .take_while(|&d| d <= last)
+            .find(|&d| field.edge_clear(a, b, d, d + tau));
+        if let Some(depart) = found {
+            let arrive = depart + tau;
+            if book.g[i] > arrive {
+                book.g[i] = arrive;
+                book.parent[i] = s;
+                book.depart[i] = depart;
+                open.push(key(arrive + hw, arrive, state));
+            }
+        }
     }
 }
 

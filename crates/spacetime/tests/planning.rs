@@ -154,13 +154,34 @@ fn a_free_straight_line_costs_no_more_than_the_lattice_directions_do() {
 }
 
 #[test]
-fn a_start_too_close_to_an_obstacle_for_the_lattice_is_reported() {
-    let p = problem(
-        r#"{"workspace": {"min": [0, 0], "max": [20, 20]}, "start": [5, 10], "goal": [15, 10],
-            "obstacles": [{"kind": "segment", "vertices": [[5.01, 5], [5.01, 15]]}]}"#,
+fn the_start_and_goal_may_lie_closer_to_obstacles_than_the_lattice_keeps() {
+    // Walls 0.1 m from the start and the goal: closer than a lattice point may be (radius +
+    // slack + half a knight move, 0.30 m on a 0.25 m lattice), so the joins are checked
+    // continuously.
+    let scene = |gap: f64| {
+        problem(&format!(
+            r#"{{"workspace": {{"min": [0, 0], "max": [20, 20]}}, "start": [5, 10], "goal": [15, 10],
+                "obstacles": [{{"kind": "segment", "vertices": [[{a}, 5], [{a}, 15]]}},
+                              {{"kind": "segment", "vertices": [[{b}, 5], [{b}, 15]]}}]}}"#,
+            a = 5.0 - gap,
+            b = 15.0 + gap,
+        ))
+    };
+    let settings = Settings {
+        cell: Some(0.25),
+        ..Settings::default()
+    };
+    let found = plan(&scene(0.1), &settings).unwrap();
+    assert!(
+        found.arrival <= 10.0 / 3.0 * 1.03 + 0.5,
+        "{}",
+        found.arrival
     );
+    let run = reference_run_with(&scene(0.1), &settings, false).0;
+    assert!(run.report.reached && run.report.collisions == 0);
+    // Within radius + margin + slack at t = 0 the start is reported.
     assert_eq!(
-        plan(&p, &Settings::default()),
+        plan(&scene(0.01), &settings),
         Err(NoTrajectory::StartBlocked)
     );
 }
@@ -222,6 +243,7 @@ proptest! {
                 prop_assert!(run.report.min_clearance >= margin, "{}", run.report.min_clearance);
                 let straight = p.start.distance(p.goal) / p.speed;
                 prop_assert!(found.arrival >= straight * (1.0 - 1e-12));
+                prop_assert!(found.arrival <= found.lattice_arrival);
                 // At most v0 on every piece, inside the workspace, from the start to the goal.
                 for (a, b, t0, t1) in found.motion.pieces() {
                     prop_assert!(a.distance(b) <= p.speed * (t1 - t0) * (1.0 + 1e-9) + 1e-12);
