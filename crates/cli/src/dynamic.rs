@@ -20,7 +20,8 @@ pub enum DynPlanner {
     /// Grid A*, every round.
     Astar,
     /// The space-time reference: plans once with the true future of every obstacle (not a
-    /// real-time method; docs/reference.md).
+    /// real-time method; docs/reference.md). Keeps `--margin` (default 0) and uses
+    /// `--reference-cell` and `--reference-moves`; the other loop options do not apply.
     Spacetime,
 }
 
