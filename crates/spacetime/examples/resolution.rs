@@ -8,6 +8,8 @@
 //! 1. Table 3's start and goal pairs (seeds 1..500) with no obstacles: the optimum is |pq| / v0.
 //! 2. A static wall across the straight line: the optimum goes round its end at the clearance.
 //! 3. A wall rising out of the way: the optimum crosses under its rising end.
+//! 4. Table 3's scenes (seeds 1..100, 10 and 50 obstacles): the travel time at each setting
+//!    against the finest (0.125 m, 16 moves, shortened), whose optimum is unknown.
 
 use ppide_planner::bench::{SETUP, scene};
 use ppide_scene::{DynamicProblem, Scenario};
@@ -118,8 +120,36 @@ fn rising_wall() {
     }
 }
 
+fn batch_scenes() {
+    println!("4. Table 3's scenes (seeds 1..100): time / the time at 0.125 m, Sixteen, shortened");
+    for (n, v) in [(10, 50), (50, 250)] {
+        let scenes: Vec<DynamicProblem> = (1..=100)
+            .map(|s| scene(s, n, v, SETUP).expect("a batch scene"))
+            .collect();
+        let times = |cell: f64, moves: Moves| -> Vec<(f64, f64)> {
+            scenes.par_iter().map(|p| arrival(p, cell, moves)).collect()
+        };
+        let finest: Vec<f64> = times(0.125, Moves::Sixteen).iter().map(|t| t.1).collect();
+        for (cell, moves) in SETTINGS {
+            let t = times(cell, moves);
+            let ratio = |f: fn(&(f64, f64)) -> f64| -> (f64, f64) {
+                let r: Vec<f64> = t.iter().zip(&finest).map(|(x, b)| f(x) / b).collect();
+                let mean = r.iter().sum::<f64>() / r.len() as f64;
+                (mean, r.iter().copied().fold(0.0, f64::max))
+            };
+            let (lattice, short) = (ratio(|x| x.0), ratio(|x| x.1));
+            println!(
+                "   {n} obstacles, cell {cell} m, {moves:?}: lattice mean {:.4} x (max {:.4}), \
+                 shortened mean {:.4} x (max {:.4})",
+                lattice.0, lattice.1, short.0, short.1
+            );
+        }
+    }
+}
+
 fn main() {
     free_space();
     static_wall();
     rising_wall();
+    batch_scenes();
 }
