@@ -385,9 +385,11 @@ fn simulate_names_a_bad_motion_field() {
     );
     let o = ppide(&["simulate", "-"], Some(&bad));
     assert_eq!(o.status.code(), Some(2));
-    assert_eq!(
-        stderr(&o),
-        "error: obstacles[0].motion.angular_speed: required by type circular\n"
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("error: obstacles[0].motion: missing field `angular_speed`"),
+        "{err}"
     );
 }
 
@@ -662,4 +664,67 @@ fn evaluate_malformed_or_missing_datasets_are_one_error_line_and_exit_code_2() {
     let err = stderr(&o);
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.starts_with(&format!("error: {missing}: ")), "{err}");
+}
+
+#[test]
+fn every_scenario_in_the_docs_simulates() {
+    let doc = include_str!("../docs/scenario.md");
+    let mut found = 0;
+    for block in doc.split("```json\n").skip(1) {
+        let json = block.split("```").next().unwrap();
+        let o = ppide(&["simulate", "-", "--predictor", "cv"], Some(json));
+        assert!(o.status.success(), "{json}\n{}", stderr(&o));
+        found += 1;
+    }
+    assert!(found >= 3, "the docs show scenarios");
+}
+
+#[test]
+fn import_writes_a_scenario_that_simulates_and_names_a_bad_line() {
+    let dir = TempDir::new("import");
+    let file = dir.at("walk.txt");
+    let mut text = String::new();
+    for f in 0..30 {
+        text += &format!(
+            "{}\t1\t{}\t4.0\n{}\t2\t8.0\t{}\n",
+            10 * f,
+            0.3 * f as f64,
+            10 * f,
+            9.0 - 0.25 * f as f64
+        );
+    }
+    std::fs::write(&file, &text).unwrap();
+    let o = ppide(&["import", "eth-ucy", &file], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let scenario = stdout(&o);
+    let v: serde_json::Value = serde_json::from_str(&scenario).unwrap();
+    assert_eq!(v["obstacles"].as_array().unwrap().len(), 2);
+    assert_eq!(v["obstacles"][0]["motion"]["type"], "trajectory");
+    let o = ppide(&["simulate", "-", "--predictor", "cv"], Some(&scenario));
+    assert!(o.status.success(), "{}", stderr(&o));
+    std::fs::write(&file, format!("{text}300\t1\tx\t4.0\n")).unwrap();
+    let o = ppide(&["import", "eth-ucy", &file], None);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("line 61"), "{err}");
+}
+
+#[test]
+fn plan_keeps_a_disc_robot_out_of_a_gap_narrower_than_its_diameter() {
+    let scene = |radius: f64| {
+        format!(
+            r#"{{"workspace": {{"min": [0, 0], "max": [100, 100]}}, "start": [20, 50], "goal": [80, 50],
+                "robot": {{"radius": {radius}}},
+                "obstacles": [{{"kind": "segment", "vertices": [[50, 0], [50, 49.6]]}},
+                              {{"kind": "segment", "vertices": [[50, 50.4], [50, 100]]}}]}}"#
+        )
+    };
+    for planner in ["paper", "visgraph"] {
+        let o = ppide(&["plan", "-", "--planner", planner], Some(&scene(0.5)));
+        assert_eq!(o.status.code(), Some(1), "{planner}: {}", stdout(&o));
+        assert_eq!(stderr(&o), "error: no path\n");
+        let o = ppide(&["plan", "-", "--planner", planner], Some(&scene(0.3)));
+        assert!(o.status.success(), "{planner}: {}", stderr(&o));
+    }
 }

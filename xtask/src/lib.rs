@@ -1,7 +1,9 @@
 //! The generators behind `cargo xtask`: they compute, the binary writes files.
 
 pub mod browser;
+pub mod crowds;
 pub mod fresh;
+pub mod fuzz;
 pub mod paper;
 pub mod pedestrians;
 pub mod pictures;
