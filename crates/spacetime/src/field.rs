@@ -112,10 +112,15 @@ fn blocked(
     o: &MovingObstacle,
     u: DVec2,
     r: f64,
-    (t0, t1): Span,
+    span: Span,
     quantum: f64,
     out: &mut Vec<Span>,
 ) -> u64 {
+    // An obstacle that exists only part of the time (a recorded pedestrian) blocks nothing
+    // outside it.
+    let Some((t0, t1)) = o.present_during(span.0, span.1) else {
+        return 0;
+    };
     if t0 > t1 {
         return 0;
     }
@@ -395,6 +400,17 @@ mod tests {
         let (a, b) = out[0];
         assert!(a <= 4.5 && a > 4.5 - 2.0 * QUANTUM, "{a}");
         assert!((5.5..5.5 + 3.0 * QUANTUM).contains(&b), "{b}");
+    }
+
+    #[test]
+    fn an_obstacle_blocks_only_while_it_exists() {
+        let o = wall_moving_right().present_only(5.2, 100.0);
+        let body = Body::new(&o, 100.0);
+        let mut out = Vec::new();
+        blocked(&body, &o, v(5., 5.), 0.5, (0.0, 20.0), QUANTUM, &mut out);
+        assert_eq!(out.len(), 1, "{out:?}");
+        assert_eq!(out[0].0, 5.2);
+        assert!(out[0].1 >= 5.5, "{out:?}");
     }
 
     #[test]

@@ -240,7 +240,8 @@ proptest! {
                 prop_assert!(run.report.reached);
                 prop_assert_eq!(run.report.collisions, 0);
                 prop_assert_eq!(run.report.travel_time, found.arrival);
-                prop_assert!(run.report.min_clearance >= margin, "{}", run.report.min_clearance);
+                let clearance = run.report.min_clearance;
+                prop_assert!(clearance.is_none_or(|c| c >= margin), "{:?}", clearance);
                 let straight = p.start.distance(p.goal) / p.speed;
                 prop_assert!(found.arrival >= straight * (1.0 - 1e-12));
                 prop_assert!(found.arrival <= found.lattice_arrival);
