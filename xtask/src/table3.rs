@@ -1,10 +1,12 @@
 //! Table 3 (PPIDE against A* in dynamic worlds) and the obstacle-speed sweep the paper lacks.
 
 use crate::paper::TABLE3;
+use ppide_astar::GridAstar;
 use ppide_planner::bench::{SETUP, Setup, Summary, batch, summarize};
 use ppide_planner::{Forecast, Safety, SimConfig};
 use ppide_predict::{PredictorKind, Settings};
 use std::fmt::Write;
+use std::sync::Arc;
 
 /// Runs per cell of the full Table 3 (the paper's 500).
 pub const FULL_SIMS: u64 = 500;
@@ -75,7 +77,7 @@ fn config(planner: Which, row: &Row) -> SimConfig {
     });
     let mut c = match planner {
         Which::Ppide => SimConfig::ppide(forecast),
-        Which::Astar => SimConfig::astar(forecast),
+        Which::Astar => SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", forecast),
     }
     .safety(row.safety);
     c.sensor_noise = row.noise;

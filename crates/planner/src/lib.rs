@@ -1,6 +1,6 @@
-//! PPIDE in a dynamic world: the paper's round-by-round planner (Fig. 3) and the grid A*
-//! baseline in the same loop, made safe by a timed check of every motion, judged in
-//! continuous time.
+//! PPIDE in a dynamic world: the paper's round-by-round planner (Fig. 3), running any static
+//! planner in the loop (the paper's search; grid A*, the paper's baseline, from ppide-astar),
+//! made safe by a timed check of every motion, judged in continuous time.
 //!
 //! Every round of t0 seconds the robot senses every obstacle's pose (optionally with noise),
 //! predicts its poses over a horizon of at least two rounds ([`Forecast`]), plans from where it
@@ -57,7 +57,6 @@ pub use ppide_trace::{RunReport, Safety, Trace, TraceRound};
 pub use timed::TimedPath;
 pub use uncertainty::{ERROR_WINDOW, PredictionErrors};
 
-use ppide_astar::GridAstar;
 use ppide_geometry::{DVec2, Obstacle};
 use ppide_motion::Pose;
 use ppide_scene::DynamicProblem;
@@ -111,12 +110,9 @@ impl SimConfig {
         SimConfig::with_planner(Arc::new(PaperSearch { smooth: false }), "ppide", forecast)
     }
 
-    /// Grid A* (the paper's baseline) in the same loop, timed mode, default margin.
-    pub fn astar(forecast: Forecast) -> SimConfig {
-        SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", forecast)
-    }
-
-    /// Any planner in the loop, timed mode, default margin.
+    /// Any planner in the loop, timed mode, default margin: grid A* (the paper's baseline,
+    /// crate ppide-astar) is `SimConfig::with_planner(Arc::new(GridAstar::default()), "astar",
+    /// forecast)`.
     pub fn with_planner(
         planner: Arc<dyn Planner + Send + Sync>,
         label: &str,

@@ -1,4 +1,4 @@
-//! The PPIDE round (and grid A* in the same loop): sense, predict, build the world, plan,
+//! The PPIDE round (with any static planner): sense, predict, build the world, plan,
 //! choose the motion. Each stage is a function of its own; [`RoundPlanner::decide`] runs them
 //! in order.
 

@@ -1,9 +1,16 @@
 //! The PPIDE loop end to end on hand-made dynamic scenes.
 
+use ppide_astar::GridAstar;
 use ppide_planner::{Forecast, RunReport, Safety, SimConfig, run};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::{GenParams, Scenario, generate};
 use ppide_search::{PaperSearch, Planner};
+use std::sync::Arc;
+
+/// Grid A* (the paper's baseline) in the loop, timed mode, default margin.
+fn grid_astar(forecast: Forecast) -> SimConfig {
+    SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", forecast)
+}
 
 fn scene(json: &str) -> ppide_scene::DynamicProblem {
     Scenario::from_json(json)
@@ -21,7 +28,7 @@ enum Which {
 fn cfg(planner: Which, forecast: Forecast, safety: Safety) -> SimConfig {
     match planner {
         Which::Ppide => SimConfig::ppide(forecast),
-        Which::Astar => SimConfig::astar(forecast),
+        Which::Astar => grid_astar(forecast),
     }
     .safety(safety)
 }

@@ -2,11 +2,18 @@
 //! case it pins; the property test runs random dynamic scenes with exact prediction, where a
 //! collision-free run is always possible at these obstacle speeds and must be found.
 
+use ppide_astar::GridAstar;
 use ppide_planner::{Forecast, RunReport, Safety, SimConfig, run};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::strategy::config;
 use ppide_scene::{DynamicProblem, GenParams, Scenario, generate};
 use proptest::prelude::*;
+use std::sync::Arc;
+
+/// Grid A* (the paper's baseline) in the loop, timed mode, default margin.
+fn grid_astar(forecast: Forecast) -> SimConfig {
+    SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", forecast)
+}
 
 fn scene(json: &str) -> DynamicProblem {
     Scenario::from_json(json)
@@ -26,7 +33,7 @@ const AR: Forecast = Forecast::Predictor(
 );
 
 fn both(forecast: Forecast) -> [SimConfig; 2] {
-    [SimConfig::ppide(forecast), SimConfig::astar(forecast)]
+    [SimConfig::ppide(forecast), grid_astar(forecast)]
 }
 
 fn safe_and_arrived(r: &RunReport) {
@@ -196,7 +203,7 @@ proptest! {
             .validate_dynamic()
             .unwrap();
         p.radius = if disc { 0.5 } else { 0.0 };
-        let c = if astar { SimConfig::astar(Forecast::Oracle) } else { SimConfig::ppide(Forecast::Oracle) };
+        let c = if astar { grid_astar(Forecast::Oracle) } else { SimConfig::ppide(Forecast::Oracle) };
         let (r, _) = run(&p, &c, false);
         prop_assert!(r.reached, "seed {seed}: {r:?}");
         prop_assert_eq!(r.collisions, 0, "seed {}: {:?}", seed, r);
