@@ -684,7 +684,7 @@ impl Contacts {
 /// How a clear leg touches obstacles, for checking it against the path around it.
 ///
 /// A *run* is a stretch of the leg that slides along obstacle edges; its mask says to which
-/// sides ([`LEFT`], [`RIGHT`] of the direction of travel) the robot could be pushed off all
+/// sides ([`LEFT`](crate::LEFT), [`RIGHT`](crate::RIGHT) of the direction of travel) the robot could be pushed off all
 /// along it. Runs inside the leg have already been checked; the ones touching the ends are
 /// returned, because the path before and after must agree with them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

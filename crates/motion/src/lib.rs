@@ -23,7 +23,6 @@
 //!
 //! Depends only on ppide-geometry; no IO.
 
-/// How close a robot moving straight comes to a moving obstacle.
 pub mod clearance;
 mod track;
 

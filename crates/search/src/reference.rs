@@ -1,6 +1,6 @@
 //! The exact optimum as it was before the performance work of issue #12: the visibility graph
 //! over free wedges, every candidate edge of every expanded node tested. Kept, unchanged, so
-//! the tests can check that the faster [`crate::visgraph`] finds paths of the same length; not
+//! the tests can check that the faster [`crate::Visgraph`] finds paths of the same length; not
 //! part of the API.
 
 use ppide_geometry::{DVec2, Dir, Junction, World, dis};
