@@ -73,7 +73,7 @@ impl Grid {
     }
 
     /// Blocks or frees cell (i, j).
-    pub fn set(&mut self, i: usize, j: usize, blocked: bool) {
+    pub(crate) fn set(&mut self, i: usize, j: usize, blocked: bool) {
         self.blocked[j * self.nx + i] = blocked;
     }
 
@@ -268,7 +268,7 @@ impl Grid {
 }
 
 /// The 8 neighbour offsets.
-pub const NEIGHBOURS: [(i64, i64); 8] = [
+pub(crate) const NEIGHBOURS: [(i64, i64); 8] = [
     (1, 0),
     (-1, 0),
     (0, 1),
@@ -404,3 +404,6 @@ fn valid_ends(world: &World, path: Vec<DVec2>) -> Result<Vec<DVec2>, PlanError> 
     }
     Err(PlanError::InvalidPath(defect))
 }
+
+#[cfg(test)]
+mod tests;
