@@ -196,8 +196,8 @@ pub fn markdown() -> String {
          min_grad {:e}, mu {} (×{} / ×{}, max {:e}); RBF newrbe with SPREAD = 1 and MATLAB's basic \
          solution; both networks train on at most the {MAX_HISTORY} most recent samples; AR order {DEFAULT_AR_ORDER} \
          with intercept.\n",
-        ppide_predict::S1,
-        ppide_predict::S2,
+        ppide_predict::Bp::HIDDEN[0],
+        ppide_predict::Bp::HIDDEN[1],
         lm.epochs,
         lm.goal,
         lm.min_grad,

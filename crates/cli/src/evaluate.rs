@@ -1,7 +1,7 @@
 //! `ppide evaluate`: score a motion predictor on recorded pedestrians (docs/pedestrians.md).
 
 use crate::Failure;
-use crate::predict::{FramingName, parse_predictor};
+use crate::predict::{framing_parser, parse_predictor};
 use clap::Args;
 use ppide_pedestrians::{Input, MAX_BYTES, Method, Protocol, Recording, STANDARD};
 use ppide_predict::{Framing, PredictorKind, Settings};
@@ -22,9 +22,10 @@ pub struct EvaluateArgs {
     /// several into one benchmark (UNIV is students001.txt and students003.txt).
     #[arg(long = "dataset", required = true)]
     datasets: Vec<PathBuf>,
-    /// Network framing (bp, rbf); default: time.
-    #[arg(long, value_enum)]
-    framing: Option<FramingName>,
+    /// Network framing (bp, rbf): window (input: the last W values) or time (input: the round
+    /// number); default: time.
+    #[arg(long, value_parser = framing_parser())]
+    framing: Option<Framing>,
     /// Window length for --framing window.
     #[arg(long, default_value_t = ppide_predict::DEFAULT_WINDOW)]
     window: usize,
@@ -107,11 +108,7 @@ pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
     let method = Method {
         kind: args.predictor,
         settings: Settings {
-            framing: match args.framing {
-                None => ppide_predict::DEFAULT_FRAMING,
-                Some(FramingName::Window) => Framing::Window,
-                Some(FramingName::Time) => Framing::Time,
-            },
+            framing: args.framing.unwrap_or(ppide_predict::DEFAULT_FRAMING),
             window: args.window,
             seed: args.seed,
             ..Settings::default()
@@ -129,7 +126,7 @@ pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
     let out = EvaluateOutput {
         predictor: method.kind.name(),
         framing: (!framing.is_empty()).then_some(framing),
-        input: method.input_label(),
+        input: method.input.name(),
         history: args.history.unwrap_or(protocol.observed),
         datasets: shown,
         observed: protocol.observed,

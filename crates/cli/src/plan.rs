@@ -141,7 +141,7 @@ pub fn generate_cmd(args: &GenArgs) -> Result<(), Failure> {
 /// The JSON object `ppide plan` prints.
 #[derive(Serialize)]
 struct PlanOutput {
-    planner: &'static str,
+    planner: String,
     smooth: bool,
     length: f64,
     straight: f64,
@@ -193,21 +193,7 @@ pub fn plan(args: &PlanArgs) -> Result<(), Failure> {
         let smooth = args.smooth && name == PlannerName::Paper;
         let p = planner(name, smooth);
         let (plan, micros) = run(p.as_ref(), &problem)?;
-        let length = plan.length();
-        let out = PlanOutput {
-            planner: match name {
-                PlannerName::Paper => "paper",
-                PlannerName::Visgraph => "visgraph",
-            },
-            smooth,
-            length,
-            straight: problem.start.distance(problem.goal),
-            ratio: ratio(length, problem.start, problem.goal),
-            path: plan.path.iter().map(|v| [v.x, v.y]).collect(),
-            repairs: plan.repairs,
-            fallback: plan.fallback,
-            micros,
-        };
+        let out = output(name, smooth, &plan, problem.start, problem.goal, micros);
         out!("{}", serde_json::to_string(&out).unwrap_or_default());
         drawn.push(ppide_viz::PlannedPath {
             name: p.name().to_string(),
@@ -277,10 +263,11 @@ fn output(
 ) -> PlanOutput {
     let length = plan.length();
     PlanOutput {
-        planner: match name {
-            PlannerName::Paper => "paper",
-            PlannerName::Visgraph => "visgraph",
-        },
+        // The name the option takes (clap's, from the variant), so that input and output agree.
+        planner: name
+            .to_possible_value()
+            .map(|v| v.get_name().to_string())
+            .unwrap_or_default(),
         smooth,
         length,
         straight: start.distance(goal),

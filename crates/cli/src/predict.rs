@@ -1,26 +1,21 @@
 //! `ppide predict`: try a motion predictor on your own series.
 
 use crate::Failure;
-use clap::{Args, ValueEnum};
+use clap::Args;
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use ppide_predict::{Framing, PredictorKind, Settings};
 use serde::Serialize;
 
 /// Parses a predictor name with the library's own list (`bp`, `rbf`, `ar`, `cv`, `ca`, `last`,
 /// `linear`).
 pub fn parse_predictor(name: &str) -> Result<PredictorKind, String> {
-    PredictorKind::from_name(name).ok_or_else(|| {
-        let names: Vec<&str> = PredictorKind::ALL.iter().map(|k| k.name()).collect();
-        format!("unknown predictor `{name}`; one of {}", names.join(", "))
-    })
+    name.parse()
+        .map_err(|e: ppide_predict::UnknownPredictor| e.to_string())
 }
 
-/// How the networks see the history.
-#[derive(Clone, Copy, ValueEnum)]
-pub enum FramingName {
-    /// Input: the last W values.
-    Window,
-    /// Input: the round number.
-    Time,
+/// The `--framing` parser: the library's framing names, listed in `--help` and in errors.
+pub fn framing_parser() -> impl TypedValueParser<Value = Framing> {
+    PossibleValuesParser::new(Framing::ALL.map(Framing::name)).try_map(|s| s.parse::<Framing>())
 }
 
 #[derive(Args)]
@@ -39,9 +34,10 @@ pub struct PredictArgs {
     /// How many values to predict.
     #[arg(long, default_value_t = 1)]
     steps: usize,
-    /// Network framing (bp, rbf); default: time.
-    #[arg(long, value_enum)]
-    framing: Option<FramingName>,
+    /// Network framing (bp, rbf): window (input: the last W values) or time (input: the round
+    /// number); default: time.
+    #[arg(long, value_parser = framing_parser())]
+    framing: Option<Framing>,
     /// Window length for --framing window.
     #[arg(long, default_value_t = ppide_predict::DEFAULT_WINDOW)]
     window: usize,
@@ -68,11 +64,7 @@ pub fn predict(args: &PredictArgs) -> Result<(), Failure> {
         })
         .collect::<Result<_, _>>()?;
     let settings = Settings {
-        framing: match args.framing {
-            None => ppide_predict::DEFAULT_FRAMING,
-            Some(FramingName::Window) => Framing::Window,
-            Some(FramingName::Time) => Framing::Time,
-        },
+        framing: args.framing.unwrap_or(ppide_predict::DEFAULT_FRAMING),
         window: args.window,
         seed: args.seed,
         ..Settings::default()

@@ -15,6 +15,51 @@ pub enum Input {
     Increments,
 }
 
+impl Input {
+    /// Both inputs, in a fixed order.
+    pub const ALL: [Input; 2] = [Input::Positions, Input::Increments];
+
+    /// The input's name: `positions` or `increments`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Input::Positions => "positions",
+            Input::Increments => "increments",
+        }
+    }
+}
+
+impl fmt::Display for Input {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A name that is not an input's: the error of [`Input`]'s `FromStr`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownInput(pub String);
+
+impl fmt::Display for UnknownInput {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "unknown input `{}`; one of positions, increments",
+            self.0
+        )
+    }
+}
+
+impl std::error::Error for UnknownInput {}
+
+impl std::str::FromStr for Input {
+    type Err = UnknownInput;
+    fn from_str(s: &str) -> Result<Input, UnknownInput> {
+        Input::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| UnknownInput(s.to_string()))
+    }
+}
+
 /// A predictor with its settings and input: one row of the benchmark.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Method {
@@ -53,26 +98,18 @@ impl Method {
     pub fn framing_label(&self) -> String {
         match self.kind {
             PredictorKind::Bp | PredictorKind::Rbf => match self.settings.framing {
-                Framing::Time => "time".into(),
-                Framing::Window => format!("window {}", self.settings.window),
+                Framing::Time => Framing::Time.to_string(),
+                Framing::Window => format!("{} {}", Framing::Window, self.settings.window),
             },
             PredictorKind::Ar => format!("order {}", self.settings.ar_order),
             _ => String::new(),
         }
     }
 
-    /// `positions` or `increments`.
-    pub fn input_label(&self) -> &'static str {
-        match self.input {
-            Input::Positions => "positions",
-            Input::Increments => "increments",
-        }
-    }
-
     /// One line naming the method: `bp (time, increments)`, `cv (positions)`,
     /// `linear (positions, last 3)`.
     pub fn label(&self) -> String {
-        let mut parts = vec![self.framing_label(), self.input_label().to_string()];
+        let mut parts = vec![self.framing_label(), self.input.to_string()];
         if let Some(k) = self.history {
             parts.push(format!("last {k}"));
         }

@@ -44,7 +44,7 @@ mod import;
 mod parse;
 mod window;
 
-pub use eval::{EvalError, Evaluation, Input, Method, evaluate, predict_track};
+pub use eval::{EvalError, Evaluation, Input, Method, UnknownInput, evaluate, predict_track};
 pub use import::{ImportError, ImportOptions, PEDESTRIAN_SIDES, SECONDS_PER_FRAME, import};
 pub use parse::{LineError, MAX_BYTES, MAX_LINES, Observation, ParseError, Recording, parse};
 pub use window::{

@@ -142,6 +142,10 @@ fn labels_name_predictor_framing_and_input() {
         "ar (order 2, positions)"
     );
     assert_eq!(Method::new(PredictorKind::Cv).label(), "cv (positions)");
+    for input in Input::ALL {
+        assert_eq!(input.to_string().parse::<Input>(), Ok(input));
+    }
+    assert!("velocities".parse::<Input>().is_err());
 }
 
 #[test]

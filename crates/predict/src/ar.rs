@@ -42,7 +42,7 @@ impl Ar {
 
 impl Predictor for Ar {
     fn name(&self) -> &'static str {
-        "ar"
+        crate::PredictorKind::Ar.name()
     }
 
     fn predict(&mut self, h: &[f64], steps: usize) -> Result<Vec<f64>, PredictError> {

@@ -9,9 +9,9 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 /// Neurons in the first hidden layer (the paper's S1).
-pub const S1: usize = 6;
+pub(crate) const S1: usize = 6;
 /// Neurons in the second hidden layer (the paper's S2).
-pub const S2: usize = 6;
+pub(crate) const S2: usize = 6;
 /// tansig's active input range, to which Nguyen-Widrow maps the inputs' range.
 const ACTIVE_RANGE: (f64, f64) = (-2.0, 2.0);
 /// At most this many of the most recent samples are used for training each round, so that the
@@ -79,7 +79,7 @@ pub struct BpTraining {
 /// An r-S1-S2-1 network's weights, flattened: W1 (S1×r, row-major), b1, W2
 /// (S2×S1), b2, W3 (1×S2), b3.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Net {
+pub(crate) struct Net {
     r: usize,
     w: Vec<f64>,
 }
@@ -171,16 +171,6 @@ impl Net {
             }
         }
         y
-    }
-
-    /// The weights, flattened.
-    pub fn weights(&self) -> &[f64] {
-        &self.w
-    }
-
-    /// Replaces the weights (same length).
-    pub fn set_weights(&mut self, w: &[f64]) {
-        self.w.copy_from_slice(w);
     }
 
     fn mse(&self, xs: &[Vec<f64>], ts: &[f64]) -> f64 {
@@ -298,6 +288,9 @@ pub struct Bp {
 }
 
 impl Bp {
+    /// Neurons in the two hidden layers (the paper's S1 and S2).
+    pub const HIDDEN: [usize; 2] = [S1, S2];
+
     /// A BP predictor.
     pub fn new(framing: Framing, window: usize, seed: u64) -> Bp {
         Bp {
@@ -317,7 +310,7 @@ impl Bp {
 
 impl Predictor for Bp {
     fn name(&self) -> &'static str {
-        "bp"
+        crate::PredictorKind::Bp.name()
     }
 
     fn predict(&mut self, h: &[f64], steps: usize) -> Result<Vec<f64>, PredictError> {
@@ -350,5 +343,64 @@ impl Predictor for Bp {
             known.push(out_scale.reverse(net.eval(&x, None)));
         }
         Ok(known[recent.len()..].to_vec())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bp_jacobian_equals_finite_differences() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for r in [1, 2, 4] {
+            let net = Net::nguyen_widrow(r, &mut rng);
+            let x: Vec<f64> = (0..r).map(|i| 0.3 - 0.4 * i as f64).collect();
+            let mut jac = vec![0.0; net.w.len()];
+            net.eval(&x, Some(&mut jac));
+            for k in 0..jac.len() {
+                let h = 1e-6;
+                let mut plus = net.clone();
+                let mut w = net.w.clone();
+                w[k] += h;
+                plus.w.copy_from_slice(&w);
+                let mut minus = net.clone();
+                w[k] -= 2.0 * h;
+                minus.w.copy_from_slice(&w);
+                let fd = (plus.eval(&x, None) - minus.eval(&x, None)) / (2.0 * h);
+                let scale = jac[k].abs().max(1e-3);
+                assert!(
+                    (fd - jac[k]).abs() / scale < 1e-6,
+                    "r={r} weight {k}: analytic {} vs finite difference {fd}",
+                    jac[k]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_accepted_lm_step_lowers_the_mse_and_training_stops_for_a_reason() {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let xs: Vec<Vec<f64>> = (0..5).map(|i| vec![-1.0 + 0.5 * i as f64]).collect();
+        let ts: Vec<f64> = xs.iter().map(|x| (2.0 * x[0]).sin()).collect();
+        let mut net = Net::nguyen_widrow(1, &mut rng);
+        let tr = net.train_lm(&xs, &ts, &LmConfig::default());
+        assert!(tr.mse.windows(2).all(|w| w[1] < w[0]), "{:?}", tr.mse);
+        assert!(
+            tr.mse.len() - 1 < 1000,
+            "interpolating 5 points takes far fewer than 1000 epochs"
+        );
+        assert!(matches!(
+            tr.stop,
+            StopReason::MinGrad | StopReason::Goal | StopReason::MuMax
+        ));
+        assert!(*tr.mse.last().unwrap() < 1e-12, "{:?}", tr.mse);
+        // With an epoch limit of 2 the reason is the limit.
+        let mut net = Net::nguyen_widrow(1, &mut ChaCha8Rng::seed_from_u64(5));
+        let cfg = LmConfig {
+            epochs: 2,
+            ..LmConfig::default()
+        };
+        assert_eq!(net.train_lm(&xs, &ts, &cfg).stop, StopReason::Epochs);
     }
 }

@@ -1,5 +1,8 @@
 //! Turning a history into training pairs.
 
+use std::fmt;
+use std::str::FromStr;
+
 /// How a history becomes (input, target) pairs for a network.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Framing {
@@ -7,6 +10,47 @@ pub enum Framing {
     Window,
     /// Input: the round number (1 for the oldest sample); target: the value.
     Time,
+}
+
+impl Framing {
+    /// Both framings, in a fixed order.
+    pub const ALL: [Framing; 2] = [Framing::Window, Framing::Time];
+
+    /// The framing's name: `window` or `time`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Framing::Window => "window",
+            Framing::Time => "time",
+        }
+    }
+}
+
+impl fmt::Display for Framing {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A name that is not a framing's: the error of [`Framing`]'s `FromStr`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownFraming(pub String);
+
+impl fmt::Display for UnknownFraming {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "unknown framing `{}`; one of window, time", self.0)
+    }
+}
+
+impl std::error::Error for UnknownFraming {}
+
+impl FromStr for Framing {
+    type Err = UnknownFraming;
+    fn from_str(s: &str) -> Result<Framing, UnknownFraming> {
+        Framing::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| UnknownFraming(s.to_string()))
+    }
 }
 
 /// Training pairs: inputs (each of length `dim`) and targets.

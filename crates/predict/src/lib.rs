@@ -31,17 +31,16 @@ mod ar;
 mod bp;
 mod frame;
 mod increments;
-pub mod linalg;
+mod linalg;
 mod rbf;
 mod scale;
 mod simple;
 
 pub use ar::Ar;
-pub use bp::{Bp, BpTraining, LmConfig, MAX_HISTORY, Net, S1, S2, StopReason};
-pub use frame::Framing;
+pub use bp::{Bp, BpTraining, LmConfig, MAX_HISTORY, StopReason};
+pub use frame::{Framing, UnknownFraming};
 pub use increments::Increments;
 pub use rbf::{Rbf, SPREAD};
-pub use scale::MapMinMax;
 pub use simple::{Ca, Cv, Last, Linear};
 
 use std::fmt;
@@ -160,11 +159,6 @@ impl PredictorKind {
         }
     }
 
-    /// Parses a short name.
-    pub fn from_name(name: &str) -> Option<PredictorKind> {
-        PredictorKind::ALL.into_iter().find(|k| k.name() == name)
-    }
-
     /// A fresh predictor of this kind.
     pub fn build(self, s: &Settings) -> Box<dyn Predictor> {
         match self {
@@ -176,6 +170,41 @@ impl PredictorKind {
             PredictorKind::Last => Box::new(Last),
             PredictorKind::Linear => Box::new(Linear),
         }
+    }
+}
+
+impl fmt::Display for PredictorKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A name that is not a predictor's: the error of [`PredictorKind`]'s `FromStr`, which lists
+/// the names.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownPredictor(pub String);
+
+impl fmt::Display for UnknownPredictor {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let names: Vec<&str> = PredictorKind::ALL.iter().map(|k| k.name()).collect();
+        write!(
+            f,
+            "unknown predictor `{}`; one of {}",
+            self.0,
+            names.join(", ")
+        )
+    }
+}
+
+impl std::error::Error for UnknownPredictor {}
+
+impl std::str::FromStr for PredictorKind {
+    type Err = UnknownPredictor;
+    fn from_str(s: &str) -> Result<PredictorKind, UnknownPredictor> {
+        PredictorKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| UnknownPredictor(s.to_string()))
     }
 }
 

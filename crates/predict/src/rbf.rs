@@ -114,7 +114,7 @@ impl Rbf {
 
 impl Predictor for Rbf {
     fn name(&self) -> &'static str {
-        "rbf"
+        crate::PredictorKind::Rbf.name()
     }
 
     /// Fits on the last [`MAX_HISTORY`] samples, as the BP network does, so that the cost

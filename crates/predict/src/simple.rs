@@ -23,7 +23,7 @@ pub struct Linear;
 
 impl Predictor for Cv {
     fn name(&self) -> &'static str {
-        "cv"
+        crate::PredictorKind::Cv.name()
     }
     fn predict(&mut self, h: &[f64], steps: usize) -> Result<Vec<f64>, PredictError> {
         check_steps(steps)?;
@@ -36,7 +36,7 @@ impl Predictor for Cv {
 
 impl Predictor for Ca {
     fn name(&self) -> &'static str {
-        "ca"
+        crate::PredictorKind::Ca.name()
     }
     fn predict(&mut self, h: &[f64], steps: usize) -> Result<Vec<f64>, PredictError> {
         check_steps(steps)?;
@@ -55,7 +55,7 @@ impl Predictor for Ca {
 
 impl Predictor for Last {
     fn name(&self) -> &'static str {
-        "last"
+        crate::PredictorKind::Last.name()
     }
     fn predict(&mut self, h: &[f64], steps: usize) -> Result<Vec<f64>, PredictError> {
         check_steps(steps)?;
@@ -66,7 +66,7 @@ impl Predictor for Last {
 
 impl Predictor for Linear {
     fn name(&self) -> &'static str {
-        "linear"
+        crate::PredictorKind::Linear.name()
     }
     fn predict(&mut self, h: &[f64], steps: usize) -> Result<Vec<f64>, PredictError> {
         check_steps(steps)?;

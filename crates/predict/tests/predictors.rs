@@ -1,11 +1,8 @@
 //! The predictors against the paper's three motions and against their own definitions.
 
 use ppide_predict::{
-    Ar, Bp, Framing, LmConfig, Net, PredictError, Predictor, PredictorKind, Rbf, SPREAD, Settings,
-    StopReason,
+    Ar, Bp, Framing, PredictError, Predictor, PredictorKind, Rbf, SPREAD, Settings,
 };
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 
 fn x1() -> Vec<f64> {
     (1..=11).map(|t| 0.3 + 0.6 * (t - 1) as f64).collect()
@@ -17,60 +14,6 @@ fn circle(f: fn(f64) -> f64) -> Vec<f64> {
     (1..=11)
         .map(|t| f(std::f64::consts::PI / 5.0 * (t - 1) as f64))
         .collect()
-}
-
-#[test]
-fn bp_jacobian_equals_finite_differences() {
-    let mut rng = ChaCha8Rng::seed_from_u64(3);
-    for r in [1, 2, 4] {
-        let net = Net::nguyen_widrow(r, &mut rng);
-        let x: Vec<f64> = (0..r).map(|i| 0.3 - 0.4 * i as f64).collect();
-        let mut jac = vec![0.0; net.weights().len()];
-        net.eval(&x, Some(&mut jac));
-        for k in 0..jac.len() {
-            let h = 1e-6;
-            let mut plus = net.clone();
-            let mut w = net.weights().to_vec();
-            w[k] += h;
-            plus.set_weights(&w);
-            let mut minus = net.clone();
-            w[k] -= 2.0 * h;
-            minus.set_weights(&w);
-            let fd = (plus.eval(&x, None) - minus.eval(&x, None)) / (2.0 * h);
-            let scale = jac[k].abs().max(1e-3);
-            assert!(
-                (fd - jac[k]).abs() / scale < 1e-6,
-                "r={r} weight {k}: analytic {} vs finite difference {fd}",
-                jac[k]
-            );
-        }
-    }
-}
-
-#[test]
-fn every_accepted_lm_step_lowers_the_mse_and_training_stops_for_a_reason() {
-    let mut rng = ChaCha8Rng::seed_from_u64(5);
-    let xs: Vec<Vec<f64>> = (0..5).map(|i| vec![-1.0 + 0.5 * i as f64]).collect();
-    let ts: Vec<f64> = xs.iter().map(|x| (2.0 * x[0]).sin()).collect();
-    let mut net = Net::nguyen_widrow(1, &mut rng);
-    let tr = net.train_lm(&xs, &ts, &LmConfig::default());
-    assert!(tr.mse.windows(2).all(|w| w[1] < w[0]), "{:?}", tr.mse);
-    assert!(
-        tr.mse.len() - 1 < 1000,
-        "interpolating 5 points takes far fewer than 1000 epochs"
-    );
-    assert!(matches!(
-        tr.stop,
-        StopReason::MinGrad | StopReason::Goal | StopReason::MuMax
-    ));
-    assert!(*tr.mse.last().unwrap() < 1e-12, "{:?}", tr.mse);
-    // With an epoch limit of 2 the reason is the limit.
-    let mut net = Net::nguyen_widrow(1, &mut ChaCha8Rng::seed_from_u64(5));
-    let cfg = LmConfig {
-        epochs: 2,
-        ..LmConfig::default()
-    };
-    assert_eq!(net.train_lm(&xs, &ts, &cfg).stop, StopReason::Epochs);
 }
 
 #[test]
@@ -200,13 +143,18 @@ fn bad_histories_are_typed_errors() {
 #[test]
 fn every_kind_is_found_by_its_name_and_builds_a_predictor_of_that_name() {
     for kind in PredictorKind::ALL {
-        assert_eq!(PredictorKind::from_name(kind.name()), Some(kind));
+        assert_eq!(kind.to_string().parse::<PredictorKind>(), Ok(kind));
         assert_eq!(kind.build(&Settings::default()).name(), kind.name());
     }
+    assert_eq!("linear".parse::<PredictorKind>(), Ok(PredictorKind::Linear));
     assert_eq!(
-        PredictorKind::from_name("linear"),
-        Some(PredictorKind::Linear)
+        "lstm".parse::<PredictorKind>().unwrap_err().to_string(),
+        "unknown predictor `lstm`; one of bp, rbf, ar, cv, ca, last, linear"
     );
+    for framing in Framing::ALL {
+        assert_eq!(framing.to_string().parse::<Framing>(), Ok(framing));
+    }
+    assert!("windowed".parse::<Framing>().is_err());
 }
 
 #[test]

@@ -26,6 +26,51 @@ pub enum Kind {
     Polygon,
 }
 
+impl Kind {
+    /// Both kinds, in a fixed order.
+    pub const ALL: [Kind; 2] = [Kind::Segment, Kind::Polygon];
+
+    /// The kind's name as the file writes it: `segment` or `polygon`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Segment => "segment",
+            Kind::Polygon => "polygon",
+        }
+    }
+}
+
+impl fmt::Display for Kind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A name that is not an obstacle kind's: the error of [`Kind`]'s `FromStr`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownKind(pub String);
+
+impl fmt::Display for UnknownKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "unknown obstacle kind `{}`; one of segment, polygon",
+            self.0
+        )
+    }
+}
+
+impl std::error::Error for UnknownKind {}
+
+impl std::str::FromStr for Kind {
+    type Err = UnknownKind;
+    fn from_str(s: &str) -> Result<Kind, UnknownKind> {
+        Kind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| UnknownKind(s.to_string()))
+    }
+}
+
 /// One obstacle as written in the file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -824,6 +869,17 @@ mod tests {
             e.starts_with("obstacles[0].colour: unknown field `colour`"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn kind_names_are_the_files_names() {
+        for kind in Kind::ALL {
+            let json = serde_json::to_string(&kind).unwrap();
+            assert_eq!(json, format!("\"{kind}\""));
+            assert_eq!(serde_json::from_str::<Kind>(&json).unwrap(), kind);
+            assert_eq!(kind.name().parse::<Kind>(), Ok(kind));
+        }
+        assert!("circle".parse::<Kind>().is_err());
     }
 
     #[test]
