@@ -14,11 +14,11 @@
 //!   to its own scenario, or that the replay cannot draw.
 
 use ppide_astar::GridAstar;
-use ppide_geometry::{DVec2, World};
+use ppide_geometry::{DVec2, World, path_length};
 use ppide_planner::{Forecast, Safety, SimConfig, Trace};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::{DynamicProblem, Problem, Scenario};
-use ppide_search::{PaperSearch, Planner, Visgraph, path_length, shortcut};
+use ppide_search::{PaperSearch, Planner, Visgraph, shortcut};
 use serde_json::Value;
 use std::sync::Arc;
 

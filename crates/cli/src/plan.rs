@@ -2,7 +2,7 @@
 
 use crate::Failure;
 use clap::{Args, ValueEnum};
-use ppide_geometry::DVec2;
+use ppide_geometry::{DVec2, ratio};
 use ppide_scene::{GenParams, Problem, Scenario, generate};
 use ppide_search::{PaperSearch, Plan, PlanError, Planner, Visgraph};
 use serde::Serialize;
@@ -171,15 +171,6 @@ fn run(p: &dyn Planner, problem: &Problem) -> Result<(Plan, f64), Failure> {
             message: "no path".into(),
         }),
         Err(e) => Err(Failure::input(e.to_string())),
-    }
-}
-
-fn ratio(length: f64, start: DVec2, goal: DVec2) -> f64 {
-    let straight = start.distance(goal);
-    if straight > 0.0 {
-        length / straight
-    } else {
-        1.0
     }
 }
 

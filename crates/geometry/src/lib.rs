@@ -48,4 +48,4 @@ pub use inflate::{
 pub use junction::{BOTH, Contact, Dir, Junction, LEFT, RIGHT, cmp_angle};
 pub use predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
 pub use shapes::{Aabb, Location, Obstacle, Polygon, Segment, ShapeError, Workspace, rigid};
-pub use world::{Defect, LegProfile, Memo, World, dis};
+pub use world::{Defect, LegProfile, Memo, World, dis, path_length, ratio};

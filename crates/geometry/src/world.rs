@@ -15,6 +15,28 @@ pub fn dis(p: DVec2, q: DVec2) -> f64 {
     p.distance(q)
 }
 
+/// Total Euclidean length of a polyline.
+pub fn path_length(path: &[DVec2]) -> f64 {
+    path.windows(2).map(|w| w[0].distance(w[1])).sum()
+}
+
+/// The paper's R: a path's `length` over the straight-line distance |start goal| (1 when start
+/// and goal coincide).
+///
+/// ```
+/// use ppide_geometry::{DVec2, ratio};
+/// assert_eq!(ratio(15.0, DVec2::ZERO, DVec2::new(10.0, 0.0)), 1.5);
+/// assert_eq!(ratio(0.0, DVec2::ONE, DVec2::ONE), 1.0);
+/// ```
+pub fn ratio(length: f64, start: DVec2, goal: DVec2) -> f64 {
+    let straight = start.distance(goal);
+    if straight > 0.0 {
+        length / straight
+    } else {
+        1.0
+    }
+}
+
 /// What is wrong with a path, as found by [`World::path_defect`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Defect {

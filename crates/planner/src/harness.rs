@@ -127,12 +127,7 @@ pub fn run_with(
         }
     }
     report.travel_time = t;
-    let straight = problem.start.distance(problem.goal);
-    report.ratio = if straight > 0.0 {
-        report.length / straight
-    } else {
-        1.0
-    };
+    report.ratio = ppide_geometry::ratio(report.length, problem.start, problem.goal);
     plan_times.sort_by(f64::total_cmp);
     round_times.sort_by(f64::total_cmp);
     report.plan_micros_median = median(&plan_times);

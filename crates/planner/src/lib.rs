@@ -228,15 +228,8 @@ fn optimum_ratio(problem: &DynamicProblem) -> Option<f64> {
     } else {
         world
     };
-    let straight = problem.start.distance(problem.goal);
     Visgraph
         .plan(&world, problem.start, problem.goal)
         .ok()
-        .map(|p| {
-            if straight > 0.0 {
-                p.length() / straight
-            } else {
-                1.0
-            }
-        })
+        .map(|p| ppide_geometry::ratio(p.length(), problem.start, problem.goal))
 }

@@ -10,10 +10,11 @@ use crate::sense::Sensor;
 use crate::timed::{TimedPath, advance};
 use crate::uncertainty::PredictionErrors;
 use crate::{Controller, Decision, RoundRecord, SimConfig};
+use ppide_geometry::path_length;
 use ppide_geometry::{DVec2, World};
 use ppide_motion::{MovingObstacle, Pose, Trajectory};
 use ppide_scene::DynamicProblem;
-use ppide_search::{Plan, path_length};
+use ppide_search::Plan;
 use ppide_trace::Safety;
 use std::time::Instant;
 

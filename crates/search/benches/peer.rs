@@ -7,9 +7,10 @@
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam033::Vec2;
 use polyanya::{Mesh, Triangulation};
+use ppide_geometry::path_length;
 use ppide_geometry::{DVec2, World};
 use ppide_scene::{GenParams, Problem, generate_polygons, star};
-use ppide_search::{Planner, Visgraph, path_length};
+use ppide_search::{Planner, Visgraph};
 use std::hint::black_box;
 use std::time::Duration;
 

@@ -35,7 +35,7 @@ pub use paper::{MAX_REPAIR_DEPTH, MAX_SEARCH_CALLS, PaperSearch};
 pub use smooth::shortcut;
 pub use visgraph::{Prepared, Visgraph, shortest_path};
 
-use ppide_geometry::{DVec2, Defect, World};
+use ppide_geometry::{DVec2, Defect, World, path_length};
 use std::fmt;
 
 /// A planned path and what it took to get it.
@@ -63,11 +63,6 @@ impl Plan {
     pub fn length(&self) -> f64 {
         path_length(&self.path)
     }
-}
-
-/// Total Euclidean length of a polyline.
-pub fn path_length(path: &[DVec2]) -> f64 {
-    path.windows(2).map(|w| w[0].distance(w[1])).sum()
 }
 
 /// Which end of a path.

@@ -4,8 +4,8 @@
 
 use crate::smooth::shortcut_memo;
 use crate::visgraph::shortest_path;
-use crate::{Plan, PlanError, Planner, check_endpoints, path_length, verified};
-use ppide_geometry::{DVec2, Defect, Memo, Obstacle, Polygon, World, orient};
+use crate::{Plan, PlanError, Planner, check_endpoints, verified};
+use ppide_geometry::{DVec2, Defect, Memo, Obstacle, Polygon, World, orient, path_length};
 use std::cmp::Ordering;
 
 /// How deep a blocked leg may be re-planned by the same search before giving up on it.

@@ -32,7 +32,7 @@ fn check_all(w: &World, p: DVec2, q: DVec2) -> Plan {
     // The optimum before the performance work, on the unindexed world: the same length.
     let old = World::new_unindexed(*w.workspace(), w.obstacles().to_vec());
     let reference = ppide_search::reference::shortest_path(&old, p, q).expect("old optimum");
-    close(best.length(), ppide_search::path_length(&reference));
+    close(best.length(), ppide_geometry::path_length(&reference));
     assert_eq!(Visgraph::prepare(w).query(p, q).as_ref(), Ok(&best));
     for planner in planners() {
         let plan = planner

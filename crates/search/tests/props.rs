@@ -82,7 +82,7 @@ fn check_optimum(w: &World, p: DVec2, q: DVec2) -> Result<(), TestCaseError> {
     let reference = ppide_search::reference::shortest_path(&old, p, q);
     match (&plan, &reference) {
         (Ok(plan), Some(r)) => {
-            let (a, b) = (plan.length(), ppide_search::path_length(r));
+            let (a, b) = (plan.length(), ppide_geometry::path_length(r));
             prop_assert!(
                 (a - b).abs() <= LENGTH_SLACK * b.max(1.0),
                 "new {} {:?} != old {} {:?}",

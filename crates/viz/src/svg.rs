@@ -1,6 +1,6 @@
 //! Static pictures of a world and its planned paths.
 
-use ppide_geometry::{DVec2, Obstacle, World};
+use ppide_geometry::{DVec2, Obstacle, World, path_length, ratio};
 use std::fmt::Write;
 
 /// Okabe-Ito colours: distinguishable with the common colour-vision deficiencies.
@@ -222,7 +222,6 @@ pub fn plan_svg(
     for (i, o) in world.obstacles().iter().enumerate() {
         obstacle_el(&mut out, &f, o, i, "");
     }
-    let straight = start.distance(goal);
     for (k, p) in paths.iter().enumerate() {
         let colour = PALETTE[k % PALETTE.len()];
         let dash = if k >= PALETTE.len() {
@@ -249,8 +248,8 @@ pub fn plan_svg(
     let ly = f.top + f.height() + 48.0;
     for (k, p) in paths.iter().enumerate() {
         let colour = PALETTE[k % PALETTE.len()];
-        let len: f64 = p.path.windows(2).map(|w| w[0].distance(w[1])).sum();
-        let r = if straight > 0.0 { len / straight } else { 1.0 };
+        let len = path_length(&p.path);
+        let r = ratio(len, start, goal);
         let y = ly + 22.0 * k as f64;
         let _ = write!(
             out,
