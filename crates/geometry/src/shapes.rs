@@ -347,9 +347,7 @@ pub fn rigid(v: DVec2, pivot: DVec2, angle: f64, shift: DVec2) -> DVec2 {
     if angle == 0.0 {
         return v + shift;
     }
-    let (s, c) = angle.sin_cos();
-    let d = v - pivot;
-    pivot + DVec2::new(c * d.x - s * d.y, s * d.x + c * d.y) + shift
+    pivot + DVec2::from_angle(angle).rotate(v - pivot) + shift
 }
 
 /// Where a point lies relative to a closed region.
@@ -524,6 +522,23 @@ mod tests {
 
     fn pts(v: &[(f64, f64)]) -> Vec<DVec2> {
         v.iter().map(|&(x, y)| DVec2::new(x, y)).collect()
+    }
+
+    /// `rigid` rotates with glam's `from_angle(a).rotate(d)`: the same products in the same
+    /// order as the formula written out, so every pose is the same bits as before.
+    #[test]
+    fn rigid_is_the_rotation_formula_bit_for_bit() {
+        let (pivot, shift) = (DVec2::new(3.25, -1.5), DVec2::new(0.1, 7.0));
+        for k in 0..200 {
+            let angle = -7.0 + 0.07 * k as f64;
+            let v = DVec2::new(1e3 * (k as f64 * 0.37).sin(), -0.3 * k as f64);
+            let (s, c) = angle.sin_cos();
+            let d = v - pivot;
+            let formula = pivot + DVec2::new(c * d.x - s * d.y, s * d.x + c * d.y) + shift;
+            let got = rigid(v, pivot, angle, shift);
+            assert_eq!(got.x.to_bits(), formula.x.to_bits(), "{angle} {v}");
+            assert_eq!(got.y.to_bits(), formula.y.to_bits(), "{angle} {v}");
+        }
     }
 
     #[test]

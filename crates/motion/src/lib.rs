@@ -209,11 +209,7 @@ impl Motion {
             Trajectory::Circular {
                 center,
                 angular_speed,
-            } => {
-                let (s, c) = (angular_speed * t).sin_cos();
-                let d = p0 - *center;
-                *center + DVec2::new(c * d.x - s * d.y, s * d.x + c * d.y)
-            }
+            } => *center + DVec2::from_angle(angular_speed * t).rotate(p0 - *center),
             Trajectory::Sampled(track) => track.position(t),
             Trajectory::Waypoints {
                 points,

@@ -1,7 +1,7 @@
 //! Dynamic runs: the four-state strip and the HTML replay, from a trace.
 
 use crate::svg::{Frame, PALETTE, axes, esc};
-use ppide_geometry::DVec2;
+use ppide_geometry::{DVec2, rigid};
 use ppide_trace::Trace;
 use std::fmt::{self, Write};
 
@@ -117,16 +117,14 @@ fn v2(p: [f64; 2]) -> DVec2 {
     DVec2::new(p[0], p[1])
 }
 
-/// Vertices of obstacle `i` at pose [x, y, heading].
+/// Vertices of obstacle `i` at pose [x, y, heading]: the shape turned about its origin and
+/// moved there, as ppide-motion places it (`ppide_geometry::rigid`).
 fn placed(trace: &Trace, i: usize, pose: [f64; 3]) -> Vec<DVec2> {
     let o = v2(trace.origins[i]);
-    let (s, c) = pose[2].sin_cos();
+    let shift = DVec2::new(pose[0], pose[1]) - o;
     trace.shapes[i]
         .iter()
-        .map(|v| {
-            let d = v2(*v) - o;
-            DVec2::new(pose[0] + c * d.x - s * d.y, pose[1] + s * d.x + c * d.y)
-        })
+        .map(|v| rigid(v2(*v), o, pose[2], shift))
         .collect()
 }
 
