@@ -1,6 +1,7 @@
 //! Segments, simple polygons, obstacles and the workspace rectangle, each validated on
 //! construction so that the rest of the crate can rely on their invariants.
 
+use crate::junction::{Contact, Dir, Junction};
 use crate::predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
 use glam::DVec2;
 use std::cmp::Ordering;
@@ -239,6 +240,32 @@ impl Polygon {
         if self.ccw { (a, b) } else { (b, a) }
     }
 
+    /// The polygon's presence at its vertex `k`: the interior sector, counter-clockwise from
+    /// the next vertex to the previous one.
+    pub(crate) fn vertex_contact(&self, k: usize) -> Contact {
+        let (prev, next) = self.ccw_neighbours(k);
+        Contact::Sector(Dir::Toward(next), Dir::Toward(prev))
+    }
+
+    /// The polygon's presence at a point inside its edge `k`: the interior half-plane,
+    /// counter-clockwise from the edge's end to its start.
+    pub(crate) fn edge_contact(&self, k: usize) -> Contact {
+        let (a, b) = self.ccw_edge(k);
+        Contact::Sector(Dir::Toward(b), Dir::Toward(a))
+    }
+
+    /// The polygon's presence at a boundary point `x`: at the first vertex equal to `x`, else
+    /// on the first edge holding it; `None` off the boundary.
+    pub(crate) fn contact_at(&self, x: DVec2) -> Option<Contact> {
+        if let Some(k) = self.vertices.iter().position(|&v| v == x) {
+            return Some(self.vertex_contact(k));
+        }
+        (0..self.vertices.len()).find_map(|k| {
+            let (a, b) = self.ccw_edge(k);
+            on_segment(a, b, x).then(|| self.edge_contact(k))
+        })
+    }
+
     /// Where `x` lies relative to the polygon, decided exactly (winding number on orient2d).
     pub fn locate(&self, x: DVec2) -> Location {
         let n = self.vertices.len();
@@ -402,7 +429,6 @@ impl Obstacle {
     /// segment at a single interior point, or be strictly inside a polygon at some instant.
     /// Grazing a vertex and sliding along an edge do not count. Exact.
     pub fn collides(&self, a: DVec2, b: DVec2) -> bool {
-        use crate::junction::{Contact, Dir, Junction};
         match self {
             Obstacle::Linear(s) => segments_meet(a, b, s.ends[0], s.ends[1]) == SegmentsMeet::Cross,
             Obstacle::Planar(poly) => {
@@ -420,17 +446,6 @@ impl Obstacle {
                     return poly.locate(a) == Location::Inside;
                 }
                 // Every contact point: the directions toward a and b must not point inside.
-                let sector_at = |x: DVec2| -> Option<Contact> {
-                    if let Some(k) = poly.vertices.iter().position(|&v| v == x) {
-                        let (prev, next) = poly.ccw_neighbours(k);
-                        return Some(Contact::Sector(Dir::Toward(next), Dir::Toward(prev)));
-                    }
-                    (0..n).find_map(|k| {
-                        let (e0, e1) = poly.ccw_edge(k);
-                        on_segment(e0, e1, x)
-                            .then_some(Contact::Sector(Dir::Toward(e1), Dir::Toward(e0)))
-                    })
-                };
                 let on_ab =
                     |x: DVec2| orient(a, b, x) == Ordering::Equal && collinear_between(a, b, x);
                 let points = poly
@@ -440,7 +455,9 @@ impl Obstacle {
                     .filter(|&v| on_ab(v))
                     .chain([a, b]);
                 for x in points {
-                    let Some(c) = sector_at(x) else { continue };
+                    let Some(c) = poly.contact_at(x) else {
+                        continue;
+                    };
                     let j = Junction::new(x, &[c], false);
                     if (x != a && !j.admits(Dir::Toward(a)))
                         || (x != b && !j.admits(Dir::Toward(b)))

@@ -358,21 +358,13 @@ impl World {
                 false
             }
             Obstacle::Planar(poly) if self.grid.is_some() => self.polygon_contacts(i, poly, x, out),
-            Obstacle::Planar(poly) => {
-                if let Some(k) = poly.vertices().iter().position(|&v| v == x) {
-                    let (prev, next) = poly.ccw_neighbours(k);
-                    out.push(Contact::Sector(Dir::Toward(next), Dir::Toward(prev)));
-                    return false;
+            Obstacle::Planar(poly) => match poly.contact_at(x) {
+                Some(c) => {
+                    out.push(c);
+                    false
                 }
-                for k in 0..poly.vertices().len() {
-                    let (a, b) = poly.ccw_edge(k);
-                    if on_segment(a, b, x) {
-                        out.push(Contact::Sector(Dir::Toward(b), Dir::Toward(a)));
-                        return false;
-                    }
-                }
-                poly.locate(x) == Location::Inside
-            }
+                None => poly.locate(x) == Location::Inside,
+            },
         }
     }
 
@@ -396,8 +388,7 @@ impl World {
             .filter(|&k| vs[k] == x)
             .min();
         if let Some(k) = vertex {
-            let (prev, next) = poly.ccw_neighbours(k);
-            out.push(Contact::Sector(Dir::Toward(next), Dir::Toward(prev)));
+            out.push(poly.vertex_contact(k));
             return false;
         }
         let edge = mine()
@@ -405,8 +396,7 @@ impl World {
             .map(|e| e.k as usize)
             .min();
         if let Some(k) = edge {
-            let (a, b) = poly.ccw_edge(k);
-            out.push(Contact::Sector(Dir::Toward(b), Dir::Toward(a)));
+            out.push(poly.edge_contact(k));
             return false;
         }
         poly.locate(x) == Location::Inside
