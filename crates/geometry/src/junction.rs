@@ -6,15 +6,78 @@
 //! other arc is a free wedge. A path may pass through `x` only if it arrives and leaves within
 //! one closed free wedge: that is what makes touching obstacles a single barrier, while a lone
 //! vertex can still be grazed. Every comparison of directions is exact.
+//!
+//! The public surface is [`Junction`]'s queries, in points (a direction is "toward `p`"),
+//! [`Wedge`] (one of its free wedges wider than π) and [`Sides`]; the directions, contacts and
+//! arcs they are computed from stay inside the crate.
 
 use crate::predicates::orient;
 use glam::DVec2;
 use smallvec::SmallVec;
 use std::cmp::Ordering;
+use std::ops::{BitAnd, BitAndAssign, BitOr};
+
+/// The sides, left and right of the direction of travel, to which a path through a point (or
+/// along a stretch of contact) may be pushed off into free space. Empty: the path cannot pass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Sides(u8);
+
+impl Sides {
+    /// Neither side: blocked.
+    pub const NONE: Sides = Sides(0);
+    /// The left side only.
+    pub const LEFT: Sides = Sides(1);
+    /// The right side only.
+    pub const RIGHT: Sides = Sides(2);
+    /// Both sides: nothing touches the path here.
+    pub const BOTH: Sides = Sides(3);
+
+    /// The sides whose flag is set.
+    pub fn new(left: bool, right: bool) -> Sides {
+        Sides(u8::from(left) | u8::from(right) << 1)
+    }
+
+    /// Neither side.
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    /// Whether the left side is free.
+    pub fn left(self) -> bool {
+        self.0 & 1 != 0
+    }
+
+    /// Whether the right side is free.
+    pub fn right(self) -> bool {
+        self.0 & 2 != 0
+    }
+}
+
+impl BitAnd for Sides {
+    type Output = Sides;
+    /// The sides free in both.
+    fn bitand(self, o: Sides) -> Sides {
+        Sides(self.0 & o.0)
+    }
+}
+
+impl BitAndAssign for Sides {
+    fn bitand_assign(&mut self, o: Sides) {
+        self.0 &= o.0;
+    }
+}
+
+impl BitOr for Sides {
+    type Output = Sides;
+    /// The sides free in either.
+    fn bitor(self, o: Sides) -> Sides {
+        Sides(self.0 | o.0)
+    }
+}
 
 /// A direction seen from a junction's centre `x`, represented so that comparisons stay exact.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Dir {
+pub(crate) enum Dir {
     /// From `x` toward this point.
     Toward(DVec2),
     /// From `x` away from this point (the direction of `x - p`).
@@ -71,7 +134,7 @@ fn cross(x: DVec2, d1: Dir, d2: Dir) -> i8 {
 }
 
 /// Counter-clockwise angular order of directions around `x`, starting at angle 0 (exact).
-pub fn cmp_angle(x: DVec2, d1: Dir, d2: Dir) -> Ordering {
+pub(crate) fn cmp_angle(x: DVec2, d1: Dir, d2: Dir) -> Ordering {
     d1.half(x)
         .cmp(&d2.half(x))
         .then_with(|| match cross(x, d1, d2) {
@@ -80,13 +143,6 @@ pub fn cmp_angle(x: DVec2, d1: Dir, d2: Dir) -> Ordering {
             _ => Ordering::Greater,
         })
 }
-
-/// Side bit: the path may be pushed off to its left (relative to its direction of travel).
-pub const LEFT: u8 = 1;
-/// Side bit: the path may be pushed off to its right.
-pub const RIGHT: u8 = 2;
-/// Both sides.
-pub const BOTH: u8 = LEFT | RIGHT;
 
 /// Whether `a` and `b` point the same way (exact; only meaningful when collinear).
 fn same_dir(x: DVec2, a: Dir, b: Dir) -> bool {
@@ -112,14 +168,18 @@ fn cmp_from(x: DVec2, reference: Dir, a: Dir, b: Dir) -> Ordering {
 
 /// One obstacle's presence at a junction.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Contact {
+pub(crate) enum Contact {
     /// A wall ray from the centre (a segment leaving it).
     Ray(Dir),
     /// An occupied sector, counter-clockwise from the first ray to the second.
     Sector(Dir, Dir),
 }
 
-/// The free wedges around one point. Build it with [`crate::World::junction`].
+/// The free wedges around one point, from every obstacle touching it and the workspace wall.
+/// Build it with [`crate::World::junction`]; ask it which directions, given as points the path
+/// comes from or goes to, a path through its centre may take ([`Junction::admits`],
+/// [`Junction::sides`]), and, for shortest paths, in which wide wedges a path may bend
+/// ([`Junction::wedges`], [`Junction::tangent`], [`Junction::wedge_sides`]).
 #[derive(Debug, Clone)]
 pub struct Junction {
     at: DVec2,
@@ -127,6 +187,11 @@ pub struct Junction {
     occupied: SmallVec<[bool; 8]>,
     solid: bool,
 }
+
+/// One free wedge of a [`Junction`] wider than π, where a shortest path may bend around the
+/// junction's centre ([`Junction::wedges`]). Meaningful only with the junction it came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Wedge(usize);
 
 /// Where a direction falls among a junction's rays.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -138,7 +203,7 @@ enum Slot {
 impl Junction {
     /// A junction at `at` from the contacts of every obstacle touching it; `solid` when `at` is
     /// strictly inside some obstacle (then no direction is free).
-    pub fn new(at: DVec2, contacts: &[Contact], solid: bool) -> Junction {
+    pub(crate) fn new(at: DVec2, contacts: &[Contact], solid: bool) -> Junction {
         let mut rays: SmallVec<[Dir; 8]> = SmallVec::new();
         for c in contacts {
             match *c {
@@ -253,73 +318,86 @@ impl Junction {
         !inside && self.arc_free(self.arc_after(a))
     }
 
-    /// The sides ([`LEFT`], [`RIGHT`]) to which a path through the centre may be pushed off
-    /// into free space, arriving from direction `from` and leaving toward `to` (both seen from
-    /// the centre; `None` at the path's start or end). Zero means the path cannot pass here.
-    pub fn sides(&self, from: Option<Dir>, to: Option<Dir>) -> u8 {
+    /// The sides to which a path through the centre may be pushed off into free space,
+    /// arriving from the point `from` and leaving toward the point `to` (`None` at the path's
+    /// start or end; neither may be the centre itself). Empty: the path cannot pass here.
+    pub fn sides(&self, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
+        self.sides_dir(from.map(Dir::Toward), to.map(Dir::Toward))
+    }
+
+    /// [`Junction::sides`] for directions.
+    fn sides_dir(&self, from: Option<Dir>, to: Option<Dir>) -> Sides {
         if self.solid {
-            return 0;
+            return Sides::NONE;
         }
         if self.rays.is_empty() {
-            return BOTH;
+            return Sides::BOTH;
         }
-        let bit = |ok: bool, b: u8| if ok { b } else { 0 };
         match (from, to) {
-            (None, None) => BOTH,
-            (None, Some(d)) => {
-                bit(self.arc_free(self.arc_after(d)), LEFT)
-                    | bit(self.arc_free(self.arc_before(d)), RIGHT)
-            }
-            (Some(r), None) => {
-                bit(self.arc_free(self.arc_before(r)), LEFT)
-                    | bit(self.arc_free(self.arc_after(r)), RIGHT)
-            }
-            (Some(r), Some(d)) => {
-                bit(self.sector_free(d, r), LEFT) | bit(self.sector_free(r, d), RIGHT)
-            }
+            (None, None) => Sides::BOTH,
+            (None, Some(d)) => Sides::new(
+                self.arc_free(self.arc_after(d)),
+                self.arc_free(self.arc_before(d)),
+            ),
+            (Some(r), None) => Sides::new(
+                self.arc_free(self.arc_before(r)),
+                self.arc_free(self.arc_after(r)),
+            ),
+            (Some(r), Some(d)) => Sides::new(self.sector_free(d, r), self.sector_free(r, d)),
         }
     }
 
-    /// The sides of a path in wedge `arc` that leaves the centre toward `d` (`leaving`), or
-    /// arrives at it from `d` (seen from the centre): [`BOTH`] unless `d` runs along one of the
-    /// wedge's bounding rays, where the wedge fixes the side.
-    pub fn arc_sides(&self, arc: usize, d: Dir, leaving: bool) -> u8 {
+    /// The sides of a path bending in wedge `w` that leaves the centre toward `p` (`leaving`),
+    /// or arrives at it from `p`: both, unless the leg runs along one of the wedge's bounding
+    /// rays, where the wedge fixes the side.
+    pub fn wedge_sides(&self, w: Wedge, p: DVec2, leaving: bool) -> Sides {
         let k = self.rays.len();
-        match self.slot(d) {
-            Slot::Arc(_) => BOTH,
+        match self.slot(Dir::Toward(p)) {
+            Slot::Arc(_) => Sides::BOTH,
             Slot::Ray(i) => {
                 let before = (i + k - 1) % k;
                 let (l, r) = if leaving { (i, before) } else { (before, i) };
-                (if arc == l { LEFT } else { 0 }) | (if arc == r { RIGHT } else { 0 })
+                Sides::new(w.0 == l, w.0 == r)
             }
         }
     }
 
-    /// Whether a path may leave (or arrive) in direction `d`.
-    pub fn admits(&self, d: Dir) -> bool {
-        self.free_mask(d) != 0
+    /// Whether a path may leave the centre toward `p` (or arrive from it): the direction lies
+    /// in some closed free wedge.
+    pub fn admits(&self, p: DVec2) -> bool {
+        self.free_mask(Dir::Toward(p)) != 0
     }
 
     /// Whether a path may arrive from direction `a` and leave in direction `b` (both seen from
     /// the centre): they must share a closed free wedge.
-    pub fn admits_pair(&self, a: Dir, b: Dir) -> bool {
+    #[cfg(test)]
+    fn admits_pair(&self, a: Dir, b: Dir) -> bool {
         self.free_mask(a) & self.free_mask(b) != 0
     }
 
     /// Whether the closed arc `arc` holds `d` and is free.
-    pub fn arc_admits(&self, arc: usize, d: Dir) -> bool {
+    fn arc_admits(&self, arc: usize, d: Dir) -> bool {
         self.free_mask(d) & (1u64 << arc.min(63)) != 0
     }
 
-    /// Free arcs wider than π: the only wedges a shortest path can bend in (a bend in a
+    /// Whether a leg toward `p` (or from it) is tangent to the obstacles at the centre within
+    /// wedge `w`: the closed wedge holds both the direction toward `p` and its extension beyond
+    /// the centre, as every leg of a shortest path that bends here does.
+    pub fn tangent(&self, w: Wedge, p: DVec2) -> bool {
+        self.arc_admits(w.0, Dir::Toward(p)) && self.arc_admits(w.0, Dir::Away(p))
+    }
+
+    /// The free wedges wider than π: the only wedges a shortest path can bend in (a bend in a
     /// narrower wedge can always be cut short through free space).
-    pub fn wide_free_arcs(&self) -> impl Iterator<Item = usize> + '_ {
+    pub fn wedges(&self) -> impl Iterator<Item = Wedge> + '_ {
         let k = self.rays.len();
-        (0..k).filter(move |&i| {
-            !self.solid
-                && !self.occupied[i]
-                && (k == 1 || cross(self.at, self.rays[i], self.rays[(i + 1) % k]) < 0)
-        })
+        (0..k)
+            .filter(move |&i| {
+                !self.solid
+                    && !self.occupied[i]
+                    && (k == 1 || cross(self.at, self.rays[i], self.rays[(i + 1) % k]) < 0)
+            })
+            .map(Wedge)
     }
 }
 
@@ -356,7 +434,7 @@ mod tests {
         let x = v(0., 0.);
         let j = Junction::new(x, &[Contact::Ray(Dir::Toward(v(0., 1.)))], false);
         assert!(j.admits_pair(Dir::Toward(v(-1., 1.)), Dir::Toward(v(1., 1.))));
-        assert_eq!(j.wide_free_arcs().count(), 1);
+        assert_eq!(j.wedges().count(), 1);
     }
 
     #[test]
@@ -388,9 +466,9 @@ mod tests {
             )],
             false,
         );
-        assert!(!j.admits(Dir::Toward(v(1., 1.))));
-        assert!(j.admits(Dir::Toward(v(1., 0.))));
-        assert!(j.admits(Dir::Toward(v(-1., 1.))));
-        assert_eq!(j.wide_free_arcs().count(), 1);
+        assert!(!j.admits(v(1., 1.)));
+        assert!(j.admits(v(1., 0.)));
+        assert!(j.admits(v(-1., 1.)));
+        assert_eq!(j.wedges().count(), 1);
     }
 }

@@ -3,7 +3,8 @@
 //! The main types are [`World`] (a [`Workspace`] rectangle and its [`Obstacle`]s), the
 //! obstacles themselves ([`Segment`], the paper's linear set L, and [`Polygon`], the planar set
 //! S), and [`Junction`], the free wedges of directions around a point where obstacle boundaries
-//! meet. The paper's two primitives are [`World::reach`] and [`dis`].
+//! meet, which answers in [`Sides`] and [`Wedge`]s (the visibility graph of the exact optimum
+//! is built on it). The paper's two primitives are [`World::reach`] and [`dis`].
 //!
 //! `reach(p, q)` is exact: every decision goes through Shewchuk's adaptive `orient2d` (the
 //! `robust` crate) or plain coordinate comparisons, never an epsilon. A point robot may graze a
@@ -45,7 +46,7 @@ pub use hull::convex_hull;
 pub use inflate::{
     INFLATE_SIDES, INFLATE_SLACK, INFLATE_TOLERANCE, inflate, inflate_all, sides_for,
 };
-pub use junction::{BOTH, Contact, Dir, Junction, LEFT, RIGHT, cmp_angle};
+pub use junction::{Junction, Sides, Wedge};
 pub use predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
 pub use shapes::{Aabb, Location, Obstacle, Polygon, Segment, ShapeError, Workspace, rigid};
 pub use world::{Defect, LegProfile, Memo, World, dis, path_length, ratio};

@@ -459,9 +459,7 @@ impl Obstacle {
                         continue;
                     };
                     let j = Junction::new(x, &[c], false);
-                    if (x != a && !j.admits(Dir::Toward(a)))
-                        || (x != b && !j.admits(Dir::Toward(b)))
-                    {
+                    if (x != a && !j.admits(a)) || (x != b && !j.admits(b)) {
                         return true;
                     }
                 }

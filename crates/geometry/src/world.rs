@@ -1,7 +1,7 @@
 //! The static world: a workspace and its obstacles, with the paper's `reach(p, q)`.
 
 use crate::grid::Grid;
-use crate::junction::{BOTH, Contact, Dir, Junction};
+use crate::junction::{Contact, Dir, Junction, Sides};
 use crate::predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
 use crate::shapes::{Aabb, Location, Obstacle, Polygon, Workspace};
 use glam::DVec2;
@@ -236,7 +236,7 @@ impl World {
 trait Queries {
     fn free(&mut self, x: DVec2) -> bool;
     fn profile(&mut self, p: DVec2, q: DVec2) -> Option<LegProfile>;
-    fn sides(&mut self, x: DVec2, from: Option<Dir>, to: Option<Dir>) -> u8;
+    fn sides(&mut self, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides;
 }
 
 struct Direct<'a>(&'a World);
@@ -248,7 +248,7 @@ impl Queries for Direct<'_> {
     fn profile(&mut self, p: DVec2, q: DVec2) -> Option<LegProfile> {
         self.0.leg_profile(p, q)
     }
-    fn sides(&mut self, x: DVec2, from: Option<Dir>, to: Option<Dir>) -> u8 {
+    fn sides(&mut self, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
         self.0.junction(x).sides(from, to)
     }
 }
@@ -272,7 +272,7 @@ impl Queries for Memoised<'_> {
             .entry(key2(p, q))
             .or_insert_with(|| w.leg_profile(p, q))
     }
-    fn sides(&mut self, x: DVec2, from: Option<Dir>, to: Option<Dir>) -> u8 {
+    fn sides(&mut self, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
         let w = self.0;
         self.1
             .junctions
@@ -297,12 +297,12 @@ fn defect(w: &mut impl Queries, path: &[DVec2]) -> Option<Defect> {
             }
         }
         // The side mask of the contact run that reaches vertex i, if the leg into it slides.
-        let mut run: Option<u8> = None;
+        let mut run: Option<Sides> = None;
         for i in 0..n {
-            let from = (i > 0 && path[i - 1] != path[i]).then(|| Dir::Toward(path[i - 1]));
-            let to = (i + 1 < n && path[i + 1] != path[i]).then(|| Dir::Toward(path[i + 1]));
-            let here = w.sides(path[i], from, to) & run.unwrap_or(BOTH);
-            if here == 0 {
+            let from = (i > 0 && path[i - 1] != path[i]).then(|| path[i - 1]);
+            let to = (i + 1 < n && path[i + 1] != path[i]).then(|| path[i + 1]);
+            let here = w.sides(path[i], from, to) & run.unwrap_or(Sides::BOTH);
+            if here.is_empty() {
                 return Some(if i == 0 {
                     Defect::Leg(0)
                 } else if i + 1 == n {
@@ -315,7 +315,7 @@ fn defect(w: &mut impl Queries, path: &[DVec2]) -> Option<Defect> {
             if let Some(pr) = profiles.get(i) {
                 if let Some(head) = pr.head {
                     let carried = here & head;
-                    if carried == 0 {
+                    if carried.is_empty() {
                         return Some(Defect::Leg(i));
                     }
                     if pr.through {
@@ -337,9 +337,7 @@ impl World {
         if a == x || b == x {
             return true;
         }
-        self.junction(x)
-            .sides(Some(Dir::Toward(a)), Some(Dir::Toward(b)))
-            != 0
+        !self.junction(x).sides(Some(a), Some(b)).is_empty()
     }
 
     /// Records the contacts of obstacle `i` at `x`; returns true when `x` is strictly inside it.
@@ -522,7 +520,7 @@ impl World {
         touches.sort_by(|a, b| along(&a.0, &b.0).then(a.1.cmp(&b.1)));
         touches.dedup();
         // Stations along the leg: p, every distinct interior touch point, q; with side masks.
-        let mut stations: SmallVec<[(DVec2, u8); 8]> = smallvec::smallvec![(p, BOTH)];
+        let mut stations: SmallVec<[(DVec2, Sides); 8]> = smallvec::smallvec![(p, Sides::BOTH)];
         let mut contacts = ContactList::new();
         let mut k = 0;
         while k < touches.len() {
@@ -536,14 +534,13 @@ impl World {
                 continue;
             }
             self.workspace_contacts(x, &mut contacts);
-            let mask = Junction::new(x, &contacts, false)
-                .sides(Some(Dir::Toward(p)), Some(Dir::Toward(q)));
-            if mask == 0 {
+            let mask = Junction::new(x, &contacts, false).sides(Some(p), Some(q));
+            if mask.is_empty() {
                 return None;
             }
             stations.push((x, mask));
         }
-        stations.push((q, BOTH));
+        stations.push((q, Sides::BOTH));
         let slides = |a: DVec2, b: DVec2| {
             c.collinear
                 .iter()
@@ -551,7 +548,7 @@ impl World {
         };
         // Runs: maximal chains of stations joined by sliding intervals, with their masks.
         let last = stations.len() - 1;
-        let mut runs: SmallVec<[(usize, usize, u8); 8]> = SmallVec::new();
+        let mut runs: SmallVec<[(usize, usize, Sides); 8]> = SmallVec::new();
         let (mut first, mut mask) = (0, stations[0].1);
         for w in 1..=last {
             if slides(stations[w - 1].0, stations[w].0) {
@@ -562,7 +559,7 @@ impl World {
             }
         }
         runs.push((first, last, mask));
-        if runs.iter().any(|r| r.2 == 0) {
+        if runs.iter().any(|r| r.2.is_empty()) {
             return None;
         }
         let (h, t) = (runs[0], runs[runs.len() - 1]);
@@ -585,7 +582,7 @@ impl World {
         if !touched || p == q {
             return true;
         }
-        let end = |x: DVec2, from: Option<Dir>, to: Option<Dir>| -> u8 {
+        let end = |x: DVec2, from: Option<DVec2>, to: Option<DVec2>| -> Sides {
             let mut contacts = ContactList::new();
             match only {
                 Only::All => {
@@ -600,9 +597,9 @@ impl World {
             self.workspace_contacts(x, &mut contacts);
             Junction::new(x, &contacts, false).sides(from, to)
         };
-        let at_p = end(p, None, Some(Dir::Toward(q)));
-        let at_q = end(q, Some(Dir::Toward(p)), None);
-        at_p != 0 && at_q != 0 && profile.admits(at_p, at_q)
+        let at_p = end(p, None, Some(q));
+        let at_q = end(q, Some(p), None);
+        !at_p.is_empty() && !at_q.is_empty() && profile.admits(at_p, at_q)
     }
 }
 
@@ -693,36 +690,40 @@ impl Contacts {
     }
 }
 
-/// How a clear leg touches obstacles, for checking it against the path around it.
+/// How a clear leg touches obstacles, for checking it against the path around it
+/// ([`World::leg_profile`]).
 ///
-/// A *run* is a stretch of the leg that slides along obstacle edges; its mask says to which
-/// sides ([`LEFT`](crate::LEFT), [`RIGHT`](crate::RIGHT) of the direction of travel) the robot could be pushed off all
-/// along it. Runs inside the leg have already been checked; the ones touching the ends are
-/// returned, because the path before and after must agree with them.
+/// A *run* is a stretch of the leg that slides along obstacle edges, with the [`Sides`] to which
+/// the robot could be pushed off all along it. Runs inside the leg have already been checked;
+/// the ones touching the ends are kept, because the path before and after must agree with them
+/// ([`LegProfile::admits`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct LegProfile {
-    /// The mask of the run that starts at p, if the leg slides away from p.
-    pub head: Option<u8>,
-    /// The mask of the run that ends at q, if the leg slides into q.
-    pub tail: Option<u8>,
+    /// The sides of the run that starts at p, if the leg slides away from p.
+    head: Option<Sides>,
+    /// The sides of the run that ends at q, if the leg slides into q.
+    tail: Option<Sides>,
     /// One run spans the whole leg (then `head == tail`).
-    pub through: bool,
+    through: bool,
 }
 
 impl LegProfile {
     /// A leg that slides nowhere at its ends.
-    pub const FREE: LegProfile = LegProfile {
+    const FREE: LegProfile = LegProfile {
         head: None,
         tail: None,
         through: false,
     };
 
-    /// Whether the leg fits the sides available where it starts (`at_p`) and ends (`at_q`):
-    /// each run touching an end must share a side with it.
-    pub fn admits(&self, at_p: u8, at_q: u8) -> bool {
+    /// Whether the leg fits the sides available where it starts (`at_p`) and ends (`at_q`),
+    /// as a junction's [`Junction::sides`] gives them: each run touching an end must share a
+    /// side with it.
+    pub fn admits(&self, at_p: Sides, at_q: Sides) -> bool {
         match (self.head, self.tail) {
-            (Some(h), _) if self.through => h & at_p & at_q != 0,
-            (h, t) => h.is_none_or(|h| h & at_p != 0) && t.is_none_or(|t| t & at_q != 0),
+            (Some(h), _) if self.through => !(h & at_p & at_q).is_empty(),
+            (h, t) => {
+                h.is_none_or(|h| !(h & at_p).is_empty()) && t.is_none_or(|t| !(t & at_q).is_empty())
+            }
         }
     }
 }

@@ -3,7 +3,7 @@
 //! the tests can check that the faster [`crate::Visgraph`] finds paths of the same length; not
 //! part of the API.
 
-use ppide_geometry::{DVec2, Dir, Junction, World, dis};
+use ppide_geometry::{DVec2, Junction, Sides, Wedge, World, dis};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -11,7 +11,7 @@ struct Node {
     pos: DVec2,
     junction: usize,
     /// The node's wedge; `None` for start and goal, which may leave in any free direction.
-    arc: Option<usize>,
+    arc: Option<Wedge>,
 }
 
 #[derive(PartialEq)]
@@ -56,7 +56,7 @@ fn nodes(world: &World, start: DVec2, goal: DVec2) -> (Vec<Node>, Vec<Junction>)
     points.dedup();
     for x in points {
         let j = world.junction(x);
-        let arcs: Vec<usize> = j.wide_free_arcs().collect();
+        let arcs: Vec<Wedge> = j.wedges().collect();
         if arcs.is_empty() {
             continue;
         }
@@ -75,19 +75,18 @@ fn nodes(world: &World, start: DVec2, goal: DVec2) -> (Vec<Node>, Vec<Junction>)
 fn leaves(n: &Node, junctions: &[Junction], other: DVec2) -> bool {
     let j = &junctions[n.junction];
     match n.arc {
-        None => j.is_open() || j.admits(Dir::Toward(other)),
-        Some(a) => j.arc_admits(a, Dir::Toward(other)) && j.arc_admits(a, Dir::Away(other)),
+        None => j.is_open() || j.admits(other),
+        Some(a) => j.tangent(a, other),
     }
 }
 
 /// The sides a leg may be pushed off to at node `n`, leaving toward (or arriving from) `other`.
-fn sides(n: &Node, junctions: &[Junction], other: DVec2, leaving: bool) -> u8 {
+fn sides(n: &Node, junctions: &[Junction], other: DVec2, leaving: bool) -> Sides {
     let j = &junctions[n.junction];
-    let d = Dir::Toward(other);
     match n.arc {
-        Some(a) => j.arc_sides(a, d, leaving),
-        None if leaving => j.sides(None, Some(d)),
-        None => j.sides(Some(d), None),
+        Some(a) => j.wedge_sides(a, other, leaving),
+        None if leaving => j.sides(None, Some(other)),
+        None => j.sides(Some(other), None),
     }
 }
 

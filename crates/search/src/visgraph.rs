@@ -32,7 +32,9 @@
 //! blocking stay with the exact predicates.
 
 use crate::{Plan, PlanError, Planner, check_endpoints, verified};
-use ppide_geometry::{DVec2, Dir, Junction, Obstacle, SegmentsMeet, World, dis, segments_meet};
+use ppide_geometry::{
+    DVec2, Junction, Obstacle, SegmentsMeet, Sides, Wedge, World, dis, segments_meet,
+};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -90,7 +92,7 @@ struct Node {
     pos: DVec2,
     junction: usize,
     /// The node's wedge; `None` for start and goal, which may leave in any free direction.
-    arc: Option<usize>,
+    arc: Option<Wedge>,
     /// Edges of the node's own polygon next to its neighbours (see the module docs).
     guards: [Option<(DVec2, DVec2)>; 2],
 }
@@ -144,7 +146,7 @@ impl<'w> Prepared<'w> {
         let mut junctions = Vec::new();
         for (x, i, k) in points {
             let j = world.junction(x);
-            let arcs: Vec<usize> = j.wide_free_arcs().collect();
+            let arcs: Vec<Wedge> = j.wedges().collect();
             if arcs.is_empty() {
                 continue;
             }
@@ -298,20 +300,19 @@ impl Query<'_> {
     fn leaves(&self, id: usize, other: DVec2) -> bool {
         let j = self.junction(id);
         match self.node(id).arc {
-            None => j.is_open() || j.admits(Dir::Toward(other)),
-            Some(a) => j.arc_admits(a, Dir::Toward(other)) && j.arc_admits(a, Dir::Away(other)),
+            None => j.is_open() || j.admits(other),
+            Some(a) => j.tangent(a, other),
         }
     }
 
     /// The sides a leg may be pushed off to at node `id`, leaving toward (or arriving from)
     /// `other`.
-    fn sides(&self, id: usize, other: DVec2, leaving: bool) -> u8 {
+    fn sides(&self, id: usize, other: DVec2, leaving: bool) -> Sides {
         let j = self.junction(id);
-        let d = Dir::Toward(other);
         match self.node(id).arc {
-            Some(a) => j.arc_sides(a, d, leaving),
-            None if leaving => j.sides(None, Some(d)),
-            None => j.sides(Some(d), None),
+            Some(a) => j.wedge_sides(a, other, leaving),
+            None if leaving => j.sides(None, Some(other)),
+            None => j.sides(Some(other), None),
         }
     }
 
