@@ -23,8 +23,7 @@
 //! of free cells.
 
 use ppide_geometry::{DVec2, Obstacle, World};
-use ppide_search::{Plan, PlanError, Planner, check_endpoints, shortcut, verified};
-use std::cmp::Ordering;
+use ppide_search::{OpenEntry, Plan, PlanError, Planner, check_endpoints, shortcut, verified};
 use std::collections::BinaryHeap;
 
 /// The default number of cells along the workspace's longer side.
@@ -211,13 +210,18 @@ impl Grid {
         let mut parent = vec![u32::MAX; n];
         let mut heap = BinaryHeap::new();
         g[idx(start)] = 0.0;
-        heap.push(Open {
+        // The entry carries its g, so that a superseded one is recognised.
+        heap.push(OpenEntry {
             f: h(start),
-            g: 0.0,
-            cell: idx(start) as u32,
+            node: idx(start),
+            extra: 0.0,
         });
-        while let Some(Open { g: gc, cell, .. }) = heap.pop() {
-            let cell = cell as usize;
+        while let Some(OpenEntry {
+            node: cell,
+            extra: gc,
+            ..
+        }) = heap.pop()
+        {
             if gc > g[cell] {
                 continue;
             }
@@ -255,10 +259,10 @@ impl Grid {
                 if cand < g[k] {
                     g[k] = cand;
                     parent[k] = cell as u32;
-                    heap.push(Open {
+                    heap.push(OpenEntry {
                         f: cand + h((ni, nj)),
-                        g: cand,
-                        cell: k as u32,
+                        node: k,
+                        extra: cand,
                     });
                 }
             }
@@ -278,24 +282,6 @@ pub(crate) const NEIGHBOURS: [(i64, i64); 8] = [
     (-1, 1),
     (-1, -1),
 ];
-
-#[derive(PartialEq)]
-struct Open {
-    f: f64,
-    g: f64,
-    cell: u32,
-}
-impl Eq for Open {}
-impl Ord for Open {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.f.total_cmp(&self.f).then_with(|| o.cell.cmp(&self.cell))
-    }
-}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
 
 /// Grid A* as a static planner.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

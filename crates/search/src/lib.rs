@@ -25,12 +25,14 @@
 //!
 //! This crate depends only on ppide-geometry: it knows nothing of JSON, files or time.
 
+mod open;
 mod paper;
 #[doc(hidden)]
 pub mod reference;
 mod smooth;
 mod visgraph;
 
+pub use open::OpenEntry;
 pub use paper::{MAX_REPAIR_DEPTH, MAX_SEARCH_CALLS, PaperSearch};
 pub use smooth::shortcut;
 pub use visgraph::{Prepared, Visgraph, shortest_path};

@@ -3,8 +3,8 @@
 //! the tests can check that the faster [`crate::Visgraph`] finds paths of the same length; not
 //! part of the API.
 
+use crate::OpenEntry;
 use ppide_geometry::{DVec2, Junction, Sides, Wedge, World, dis};
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 struct Node {
@@ -12,23 +12,6 @@ struct Node {
     junction: usize,
     /// The node's wedge; `None` for start and goal, which may leave in any free direction.
     arc: Option<Wedge>,
-}
-
-#[derive(PartialEq)]
-struct Open {
-    f: f64,
-    node: usize,
-}
-impl Eq for Open {}
-impl Ord for Open {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.f.total_cmp(&self.f).then_with(|| o.node.cmp(&self.node))
-    }
-}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
 }
 
 /// The graph's nodes for a world: every (vertex, wide free wedge), deduplicated by position.
@@ -106,11 +89,12 @@ pub fn shortest_path(world: &World, start: DVec2, goal: DVec2) -> Option<Vec<DVe
     let mut closed = vec![false; n];
     let mut open = BinaryHeap::new();
     g[0] = 0.0;
-    open.push(Open {
+    open.push(OpenEntry {
         f: dis(start, goal),
         node: 0,
+        extra: (),
     });
-    while let Some(Open { node: u, .. }) = open.pop() {
+    while let Some(OpenEntry { node: u, .. }) = open.pop() {
         if closed[u] {
             continue;
         }
@@ -149,9 +133,10 @@ pub fn shortest_path(world: &World, start: DVec2, goal: DVec2) -> Option<Vec<DVe
             }
             g[v] = cand;
             parent[v] = u;
-            open.push(Open {
+            open.push(OpenEntry {
                 f: cand + dis(pv, goal),
                 node: v,
+                extra: (),
             });
         }
     }

@@ -31,11 +31,10 @@
 //! bound (with a relative margin of 1e-9 against rounding of the summed lengths); decisions on
 //! blocking stay with the exact predicates.
 
-use crate::{Plan, PlanError, Planner, check_endpoints, verified};
+use crate::{OpenEntry, Plan, PlanError, Planner, check_endpoints, verified};
 use ppide_geometry::{
     DVec2, Junction, Obstacle, SegmentsMeet, Sides, Wedge, World, dis, segments_meet,
 };
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 /// The exact shortest-path planner (the reference optimum).
@@ -244,23 +243,6 @@ enum Round {
     Exhausted,
 }
 
-#[derive(PartialEq)]
-struct Open {
-    f: f64,
-    node: usize,
-}
-impl Eq for Open {}
-impl Ord for Open {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.f.total_cmp(&self.f).then_with(|| o.node.cmp(&self.node))
-    }
-}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-
 /// One query: the prepared nodes plus start (id 0) and goal (id 1).
 struct Query<'a> {
     prep: &'a Prepared<'a>,
@@ -273,7 +255,7 @@ struct State {
     g: Vec<f64>,
     parent: Vec<usize>,
     closed: Vec<bool>,
-    open: BinaryHeap<Open>,
+    open: BinaryHeap<OpenEntry>,
     cut: bool,
     /// Candidate buffer, reused between expansions.
     ids: Vec<u32>,
@@ -344,11 +326,12 @@ impl Query<'_> {
             ids: Vec::new(),
         };
         s.g[0] = 0.0;
-        s.open.push(Open {
+        s.open.push(OpenEntry {
             f: dis(start, goal),
             node: 0,
+            extra: (),
         });
-        while let Some(Open { node: u, .. }) = s.open.pop() {
+        while let Some(OpenEntry { node: u, .. }) = s.open.pop() {
             if s.closed[u] {
                 continue;
             }
@@ -396,7 +379,11 @@ impl Query<'_> {
         }
         s.g[v] = cand;
         s.parent[v] = u;
-        s.open.push(Open { f, node: v });
+        s.open.push(OpenEntry {
+            f,
+            node: v,
+            extra: (),
+        });
     }
 
     fn path(&self, parent: &[usize]) -> Vec<DVec2> {
