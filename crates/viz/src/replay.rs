@@ -3,6 +3,7 @@
 use crate::svg::{Frame, PALETTE, axes, esc};
 use ppide_geometry::{DVec2, rigid};
 use ppide_trace::Trace;
+use serde::{Serialize, Serializer};
 use std::fmt::{self, Write};
 
 /// Why a trace cannot be drawn.
@@ -187,166 +188,252 @@ pub fn strip_svg(name: &str, trace: &Trace) -> Result<String, TraceError> {
         esc(&title)
     );
     for (panel, &k) in picks.iter().enumerate() {
-        let f = Frame::new(
-            min,
-            max,
-            panel_w,
-            60.0 + panel as f64 * (panel_w + 70.0),
-            60.0,
-        );
-        let r = &trace.rounds[k];
-        let _ = write!(
-            out,
-            r##"<g class="state" data-round="{k}"><rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="#fafafa" stroke="#000"/>"##,
-            f.left,
-            f.top,
-            f.width(),
-            f.height()
-        );
-        axes(&mut out, &f);
-        let earlier = &trace.rounds[k.saturating_sub(5)];
-        for i in 0..trace.shapes.len() {
-            if r.absent.contains(&i) {
-                continue;
-            }
-            let seg = trace.segments[i];
-            let dotted = if seg {
-                r##"stroke="#777" stroke-width="2" stroke-dasharray="2 3" fill="none""##
-            } else {
-                r##"stroke="#777" stroke-dasharray="2 3" fill="none""##
-            };
-            shape_el(
-                &mut out,
-                &f,
-                seg,
-                &placed(trace, i, earlier.poses[i]),
-                dotted,
-            );
-            let solid = if seg {
-                r##"stroke="#333" stroke-width="4""##
-            } else {
-                r##"fill="#9a9a9a" stroke="#333""##
-            };
-            shape_el(&mut out, &f, seg, &placed(trace, i, r.poses[i]), solid);
-        }
-        let trail = executed_until(trace, k);
-        let _ = write!(
-            out,
-            r##"<polyline points="{}" fill="none" stroke="#56B4E9" stroke-width="1.5"/>"##,
-            f.pts(&trail)
-        );
-        let path: Vec<DVec2> = r.path.iter().copied().map(v2).collect();
-        if path.len() >= 2 {
-            let _ = write!(
-                out,
-                r#"<polyline class="plan" points="{}" fill="none" stroke="{}" stroke-width="2"/>"#,
-                f.pts(&path),
-                PALETTE[0]
-            );
-            for p in &path {
-                let _ = write!(
-                    out,
-                    r#"<circle cx="{:.2}" cy="{:.2}" r="2.5" fill="{}"/>"#,
-                    f.x(p.x),
-                    f.y(p.y),
-                    PALETTE[0]
-                );
-            }
-        }
-        let (s, g, rb) = (v2(trace.start), v2(trace.goal), v2(r.robot));
-        let _ = write!(
-            out,
-            r##"<rect x="{:.2}" y="{:.2}" width="8" height="8" fill="#D55E00"/><circle cx="{:.2}" cy="{:.2}" r="4" fill="#009E73"/><circle class="robot" cx="{:.2}" cy="{:.2}" r="{:.2}" fill="#000" fill-opacity="0.8"/><text x="{:.2}" y="{:.2}" font-size="12">round {}, t = {:.1} s{}</text></g>"##,
-            f.x(g.x) - 4.0,
-            f.y(g.y) - 4.0,
-            f.x(s.x),
-            f.y(s.y),
-            f.x(rb.x),
-            f.y(rb.y),
-            (trace.radius * f.scale).max(5.0),
-            f.left,
-            f.top - 8.0,
-            k + 1,
-            r.t,
-            if r.waited { " (waiting)" } else { "" }
+        let left = 60.0 + panel as f64 * (panel_w + 70.0);
+        strip_panel(
+            &mut out,
+            trace,
+            k,
+            &Frame::new(min, max, panel_w, left, 60.0),
         );
     }
     out.push_str("</svg>\n");
     Ok(out)
 }
 
-/// Numbers rounded to centimetres for the replay's data, as a JSON array.
-fn nums(values: impl IntoIterator<Item = f64>) -> String {
-    let mut s = String::from("[");
-    for (k, v) in values.into_iter().enumerate() {
-        if k > 0 {
-            s.push(',');
-        }
-        let r = (v * 100.0).round() / 100.0;
-        let _ = write!(s, "{}", if r == 0.0 { 0.0 } else { r });
-    }
-    s.push(']');
-    s
-}
-
-/// A self-contained HTML replay of a run. Frames update element attributes in place.
-pub fn replay_html(name: &str, trace: &Trace) -> Result<String, TraceError> {
-    check_trace(trace, None)?;
-    let (min, max) = (v2(trace.workspace[0]), v2(trace.workspace[1]));
-    let f = Frame::new(min, max, 720.0, 60.0, 20.0);
-    let (w, h) = (f.width() + 90.0, f.height() + 70.0);
-    let n = trace.shapes.len();
-    // Data: shapes once, then per round the poses (3 numbers per obstacle).
-    let mut data = String::new();
+/// One state of the strip: round `k` in frame `f`.
+fn strip_panel(out: &mut String, trace: &Trace, k: usize, f: &Frame) {
+    let r = &trace.rounds[k];
     let _ = write!(
-        data,
-        r#"{{"scale":{},"left":{},"top":{},"minx":{},"maxy":{},"round":{},"seg":{},"origins":{},"shapes":[{}],"end":{},"endTime":{},"rounds":["#,
-        f.scale,
+        out,
+        r##"<g class="state" data-round="{k}"><rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="#fafafa" stroke="#000"/>"##,
         f.left,
         f.top,
-        min.x,
-        max.y,
-        trace.round,
-        serde_json::to_string(&trace.segments).unwrap_or_default(),
-        nums(trace.origins.iter().flatten().copied()),
-        trace
+        f.width(),
+        f.height()
+    );
+    axes(out, f);
+    strip_obstacles(out, trace, k, f);
+    let trail = executed_until(trace, k);
+    let _ = write!(
+        out,
+        r##"<polyline points="{}" fill="none" stroke="#56B4E9" stroke-width="1.5"/>"##,
+        f.pts(&trail)
+    );
+    let path: Vec<DVec2> = r.path.iter().copied().map(v2).collect();
+    if path.len() >= 2 {
+        let _ = write!(
+            out,
+            r#"<polyline class="plan" points="{}" fill="none" stroke="{}" stroke-width="2"/>"#,
+            f.pts(&path),
+            PALETTE[0]
+        );
+        for p in &path {
+            let _ = write!(
+                out,
+                r#"<circle cx="{:.2}" cy="{:.2}" r="2.5" fill="{}"/>"#,
+                f.x(p.x),
+                f.y(p.y),
+                PALETTE[0]
+            );
+        }
+    }
+    let (s, g, rb) = (v2(trace.start), v2(trace.goal), v2(r.robot));
+    let _ = write!(
+        out,
+        r##"<rect x="{:.2}" y="{:.2}" width="8" height="8" fill="#D55E00"/><circle cx="{:.2}" cy="{:.2}" r="4" fill="#009E73"/><circle class="robot" cx="{:.2}" cy="{:.2}" r="{:.2}" fill="#000" fill-opacity="0.8"/><text x="{:.2}" y="{:.2}" font-size="12">round {}, t = {:.1} s{}</text></g>"##,
+        f.x(g.x) - 4.0,
+        f.y(g.y) - 4.0,
+        f.x(s.x),
+        f.y(s.y),
+        f.x(rb.x),
+        f.y(rb.y),
+        (trace.radius * f.scale).max(5.0),
+        f.left,
+        f.top - 8.0,
+        k + 1,
+        r.t,
+        if r.waited { " (waiting)" } else { "" }
+    );
+}
+
+/// The obstacles present in round `k`: five rounds earlier dotted, now solid.
+fn strip_obstacles(out: &mut String, trace: &Trace, k: usize, f: &Frame) {
+    let (r, earlier) = (&trace.rounds[k], &trace.rounds[k.saturating_sub(5)]);
+    for i in 0..trace.shapes.len() {
+        if r.absent.contains(&i) {
+            continue;
+        }
+        let seg = trace.segments[i];
+        let dotted = if seg {
+            r##"stroke="#777" stroke-width="2" stroke-dasharray="2 3" fill="none""##
+        } else {
+            r##"stroke="#777" stroke-dasharray="2 3" fill="none""##
+        };
+        shape_el(out, f, seg, &placed(trace, i, earlier.poses[i]), dotted);
+        let solid = if seg {
+            r##"stroke="#333" stroke-width="4""##
+        } else {
+            r##"fill="#9a9a9a" stroke="#333""##
+        };
+        shape_el(out, f, seg, &placed(trace, i, r.poses[i]), solid);
+    }
+}
+
+/// The replay page, with `@KEY@` where [`fill`] puts each part (title, frame counts, the key
+/// to the swept regions, the drawing and the data).
+const TEMPLATE: &str = include_str!("replay.html");
+
+/// `template` with every `@KEY@` of `values` replaced, in one pass: a value is never scanned
+/// for keys, so a title holding `@DATA@` stays as it is.
+fn fill(template: &str, values: &[(&str, &str)]) -> String {
+    let mut out =
+        String::with_capacity(template.len() + values.iter().map(|v| v.1.len()).sum::<usize>());
+    let mut rest = template;
+    while let Some(i) = rest.find('@') {
+        out.push_str(&rest[..i]);
+        let after = &rest[i + 1..];
+        let key = values
+            .iter()
+            .find(|(k, _)| after.strip_prefix(k).is_some_and(|r| r.starts_with('@')));
+        match key {
+            Some((k, v)) => {
+                out.push_str(v);
+                rest = &after[k.len() + 1..];
+            }
+            None => {
+                out.push('@');
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// A number of the replay's data as JSON: an integral value as an integer (`60`, not `60.0`),
+/// any other with the fewest digits that read back the same.
+#[derive(Clone, Copy)]
+struct Num(f64);
+
+impl Serialize for Num {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let v = self.0;
+        if v.fract() == 0.0 && v.abs() < 1e15 {
+            s.serialize_i64(v as i64)
+        } else {
+            s.serialize_f64(v)
+        }
+    }
+}
+
+/// Numbers rounded to centimetres (the replay draws nothing finer), as a flat JSON array.
+struct Cm(Vec<f64>);
+
+impl Cm {
+    fn of(values: impl IntoIterator<Item = f64>) -> Cm {
+        Cm(values
+            .into_iter()
+            .map(|v| (v * 100.0).round() / 100.0)
+            .collect())
+    }
+}
+
+impl Serialize for Cm {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.0.iter().map(|&v| Num(v)))
+    }
+}
+
+/// What the replay's script reads (`const D`): the frame, the shapes once, and every round.
+#[derive(Serialize)]
+struct ReplayData<'a> {
+    scale: Num,
+    left: Num,
+    top: Num,
+    minx: Num,
+    maxy: Num,
+    round: Num,
+    seg: &'a [bool],
+    /// Reference points at t = 0, flat.
+    origins: Cm,
+    /// Each obstacle's vertices at t = 0, flat.
+    shapes: Vec<Cm>,
+    end: Cm,
+    #[serde(rename = "endTime")]
+    end_time: Num,
+    rounds: Vec<ReplayRound<'a>>,
+}
+
+/// One round of the replay's data, in short keys (the data of a long run is large).
+#[derive(Serialize)]
+struct ReplayRound<'a> {
+    /// Start time.
+    t: Num,
+    /// The robot.
+    r: Cm,
+    /// True poses, 3 numbers an obstacle.
+    p: Cm,
+    /// Predicted poses.
+    q: Cm,
+    /// The regions planned against, if any.
+    s: Option<Vec<Cm>>,
+    /// The path planned.
+    path: Cm,
+    /// The executed motion's points.
+    x: Cm,
+    /// Waited (0 or 1).
+    w: u8,
+    /// Collisions.
+    c: usize,
+    /// Absent obstacles.
+    a: &'a [usize],
+}
+
+/// The replay's data for a trace, as JSON.
+fn replay_data(trace: &Trace, f: &Frame) -> String {
+    let data = ReplayData {
+        scale: Num(f.scale),
+        left: Num(f.left),
+        top: Num(f.top),
+        minx: Num(trace.workspace[0][0]),
+        maxy: Num(trace.workspace[1][1]),
+        round: Num(trace.round),
+        seg: &trace.segments,
+        origins: Cm::of(trace.origins.iter().flatten().copied()),
+        shapes: trace
             .shapes
             .iter()
-            .map(|s| nums(s.iter().flatten().copied()))
-            .collect::<Vec<_>>()
-            .join(","),
-        nums(trace.end),
-        trace.end_time
-    );
-    for (k, r) in trace.rounds.iter().enumerate() {
-        if k > 0 {
-            data.push(',');
-        }
-        let regions = r.regions.as_ref().map_or("null".to_string(), |s| {
-            format!(
-                "[{}]",
-                s.iter()
-                    .map(|p| nums(p.iter().flatten().copied()))
-                    .collect::<Vec<_>>()
-                    .join(",")
-            )
-        });
-        let _ = write!(
-            data,
-            r#"{{"t":{},"r":{},"p":{},"q":{},"s":{regions},"path":{},"x":{},"w":{},"c":{},"a":{}}}"#,
-            r.t,
-            nums(r.robot),
-            nums(r.poses.iter().flatten().copied()),
-            nums(r.predicted_poses.iter().flatten().copied()),
-            nums(r.path.iter().flatten().copied()),
-            nums(r.executed.iter().flat_map(|s| [s[1], s[2]])),
-            u8::from(r.waited),
-            r.collisions.len(),
-            serde_json::to_string(&r.absent).unwrap_or_else(|_| "[]".into())
-        );
-    }
-    data.push_str("]}");
-    let title = title_of(trace, name);
+            .map(|s| Cm::of(s.iter().flatten().copied()))
+            .collect(),
+        end: Cm::of(trace.end),
+        end_time: Num(trace.end_time),
+        rounds: trace
+            .rounds
+            .iter()
+            .map(|r| ReplayRound {
+                t: Num(r.t),
+                r: Cm::of(r.robot),
+                p: Cm::of(r.poses.iter().flatten().copied()),
+                q: Cm::of(r.predicted_poses.iter().flatten().copied()),
+                s: r.regions.as_ref().map(|rs| {
+                    rs.iter()
+                        .map(|p| Cm::of(p.iter().flatten().copied()))
+                        .collect()
+                }),
+                path: Cm::of(r.path.iter().flatten().copied()),
+                x: Cm::of(r.executed.iter().flat_map(|s| [s[1], s[2]])),
+                w: u8::from(r.waited),
+                c: r.collisions.len(),
+                a: &r.absent,
+            })
+            .collect(),
+    };
+    serde_json::to_string(&data).unwrap_or_default()
+}
+
+/// The replay's drawing: the workspace and every element the script moves, placed empty.
+fn replay_svg(trace: &Trace, f: &Frame) -> String {
+    let (w, h) = (f.width() + 90.0, f.height() + 70.0);
     let mut svg = String::new();
     let _ = write!(
         svg,
@@ -356,10 +443,10 @@ pub fn replay_html(name: &str, trace: &Trace) -> Result<String, TraceError> {
         f.width(),
         f.height()
     );
-    axes(&mut svg, &f);
+    axes(&mut svg, f);
     let _ = write!(svg, r#"<g id="regions"></g>"#);
-    for i in 0..n {
-        if trace.segments[i] {
+    for (i, &seg) in trace.segments.iter().enumerate() {
+        if seg {
             let _ = write!(
                 svg,
                 r##"<line id="q{i}" class="predicted" stroke="#0072B2" stroke-width="2" stroke-dasharray="4 3"/><line id="o{i}" class="obstacle" stroke="#333" stroke-width="4" stroke-linecap="round"/>"##
@@ -381,96 +468,66 @@ pub fn replay_html(name: &str, trace: &Trace) -> Result<String, TraceError> {
         f.y(g.y) - 6.0,
         (trace.radius * f.scale).max(6.0)
     );
-    let mut html = String::new();
-    let _ = write!(
-        html,
-        r##"<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><title>{title}</title>
-<style>body{{font-family:sans-serif;margin:16px;color:#222}} .controls{{margin:8px 0;display:flex;gap:12px;align-items:center}} #scrub{{width:360px}} .key span{{margin-right:14px}}</style></head>
-<body data-frame="0" data-frames="{frames}">
-<h2>{title}</h2>
-<div class="controls"><button id="play">Pause</button><input id="scrub" type="range" min="0" max="{last}" value="0"><label>speed <select id="speed"><option value="0.5">0.5×</option><option value="1" selected>1×</option><option value="2">2×</option><option value="4">4×</option><option value="8">8×</option></select></label><span id="clock"></span></div>
-<div class="key"><span>■ obstacle (true pose)</span><span style="color:#0072B2">⬚ predicted (end of round)</span>{swept_key}<span style="color:#009E73">— path planned this round</span><span style="color:#56B4E9">— robot's motion as executed</span></div>
-{svg}
-<script>
-"use strict";
-const D = {data};
-const X = x => D.left + (x - D.minx) * D.scale, Y = y => D.top + (D.maxy - y) * D.scale;
-const N = D.rounds.length;
-const el = id => document.getElementById(id);
-function place(i, p, k) {{
-  const s = D.shapes[i], ox = D.origins[2 * i], oy = D.origins[2 * i + 1];
-  const x0 = p[3 * k], y0 = p[3 * k + 1], h = p[3 * k + 2], c = Math.cos(h), sn = Math.sin(h);
-  const out = [];
-  for (let j = 0; j < s.length; j += 2) {{
-    const dx = s[j] - ox, dy = s[j + 1] - oy;
-    out.push([x0 + c * dx - sn * dy, y0 + sn * dx + c * dy]);
-  }}
-  return out;
-}}
-function setShape(node, seg, pts) {{
-  if (seg) {{
-    node.setAttribute("x1", X(pts[0][0])); node.setAttribute("y1", Y(pts[0][1]));
-    node.setAttribute("x2", X(pts[1][0])); node.setAttribute("y2", Y(pts[1][1]));
-  }} else {{
-    node.setAttribute("points", pts.map(q => X(q[0]).toFixed(1) + "," + Y(q[1]).toFixed(1)).join(" "));
-  }}
-}}
-const flat = a => {{ const o = []; for (let j = 0; j < a.length; j += 2) o.push([a[j], a[j + 1]]); return o; }};
-let frame = 0, playing = true, trail = [];
-function show(k) {{
-  const r = D.rounds[k];
-  for (let i = 0; i < D.seg.length; i++) {{
-    setShape(el("o" + i), D.seg[i], place(i, r.p, i));
-    setShape(el("q" + i), D.seg[i], place(i, r.q, i));
-    const shown = r.a.includes(i) ? "hidden" : "visible";
-    el("o" + i).setAttribute("visibility", shown); el("q" + i).setAttribute("visibility", shown);
-  }}
-  const regions = el("regions"), rs = r.s || [];
-  while (regions.childNodes.length < rs.length) {{
-    const p = document.createElementNS("http://www.w3.org/2000/svg", "polygon");
-    p.setAttribute("class", "region"); p.setAttribute("fill", "#E69F00"); p.setAttribute("fill-opacity", "0.15");
-    p.setAttribute("stroke", "#E69F00"); p.setAttribute("stroke-dasharray", "3 2");
-    regions.appendChild(p);
-  }}
-  regions.childNodes.forEach((p, j) => p.setAttribute("points", j < rs.length ? flat(rs[j]).map(q => X(q[0]).toFixed(1) + "," + Y(q[1]).toFixed(1)).join(" ") : ""));
-  const path = flat(r.path);
-  el("path").setAttribute("points", path.map(q => X(q[0]).toFixed(1) + "," + Y(q[1]).toFixed(1)).join(" "));
-  const nodes = el("nodes");
-  while (nodes.childNodes.length < path.length) nodes.appendChild(document.createElementNS("http://www.w3.org/2000/svg", "circle"));
-  nodes.childNodes.forEach((c, j) => {{
-    if (j < path.length) {{ c.setAttribute("cx", X(path[j][0])); c.setAttribute("cy", Y(path[j][1])); c.setAttribute("r", 3); c.setAttribute("fill", "#009E73"); }}
-    else c.setAttribute("r", 0);
-  }});
-  trail = [];
-  for (let j = 0; j <= k; j++) for (const q of flat(D.rounds[j].x)) trail.push(X(q[0]).toFixed(1) + "," + Y(q[1]).toFixed(1));
-  el("trail").setAttribute("points", trail.join(" "));
-  el("robot").setAttribute("cx", X(r.r[0])); el("robot").setAttribute("cy", Y(r.r[1]));
-  el("clock").textContent = "round " + (k + 1) + " / " + N + ", t = " + r.t.toFixed(1) + " s" + (r.w ? ", waiting" : "") + (r.c ? ", collision" : "");
-  el("scrub").value = k;
-  document.body.dataset.frame = k;
-  document.body.dataset.robot = r.r[0] + "," + r.r[1];
-}}
-el("play").onclick = () => {{ playing = !playing; el("play").textContent = playing ? "Pause" : "Play"; }};
-el("scrub").oninput = e => {{ frame = +e.target.value; show(frame); }};
-let acc = 0;
-setInterval(() => {{
-  if (!playing) return;
-  acc += +el("speed").value;
-  while (acc >= 1) {{ acc -= 1; frame = (frame + 1) % N; }}
-  show(frame);
-}}, 250);
-show(0);
-</script></body></html>
-"##,
-        title = esc(&title),
-        frames = trace.rounds.len(),
-        last = trace.rounds.len() - 1,
-        swept_key = if trace.rounds.iter().any(|r| r.regions.is_some()) {
-            r#"<span style="color:#E69F00">▨ regions planned against (swept, grown by radius and margin)</span>"#
-        } else {
-            ""
-        },
+    svg
+}
+
+/// A self-contained HTML replay of a run (the page in `replay.html`, its drawing and its
+/// data). Frames update element attributes in place.
+pub fn replay_html(name: &str, trace: &Trace) -> Result<String, TraceError> {
+    check_trace(trace, None)?;
+    let (min, max) = (v2(trace.workspace[0]), v2(trace.workspace[1]));
+    let f = Frame::new(min, max, 720.0, 60.0, 20.0);
+    let swept_key = if trace.rounds.iter().any(|r| r.regions.is_some()) {
+        r#"<span style="color:#E69F00">▨ regions planned against (swept, grown by radius and margin)</span>"#
+    } else {
+        ""
+    };
+    let title = esc(&title_of(trace, name));
+    let (frames, last) = (
+        trace.rounds.len().to_string(),
+        (trace.rounds.len() - 1).to_string(),
     );
-    Ok(html)
+    Ok(fill(
+        TEMPLATE,
+        &[
+            ("TITLE", &title),
+            ("FRAMES", &frames),
+            ("LAST", &last),
+            ("SWEPT_KEY", swept_key),
+            ("SVG", &replay_svg(trace, &f)),
+            ("DATA", &replay_data(trace, &f)),
+        ],
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fill_replaces_each_key_once_and_never_inside_a_value() {
+        let got = fill(
+            "<t>@TITLE@</t> a@b @DATA@ @OTHER@",
+            &[("TITLE", "x @DATA@ y"), ("DATA", "{}")],
+        );
+        assert_eq!(got, "<t>x @DATA@ y</t> a@b {} @OTHER@");
+    }
+
+    #[test]
+    fn the_template_holds_every_key() {
+        for key in ["TITLE", "FRAMES", "LAST", "SWEPT_KEY", "SVG", "DATA"] {
+            assert!(TEMPLATE.contains(&format!("@{key}@")), "{key}");
+        }
+        assert_eq!(TEMPLATE.matches('@').count(), 14, "only the keys use @");
+    }
+
+    #[test]
+    fn replay_numbers_are_integers_when_integral_and_centimetres_otherwise() {
+        let json = serde_json::to_string(&Cm::of([60.0, -0.001, 1.2345, -7.5, 0.1 + 0.2])).unwrap();
+        assert_eq!(json, "[60,0,1.23,-7.5,0.3]");
+        assert_eq!(
+            serde_json::to_string(&Num(7.199999999999999)).unwrap(),
+            "7.199999999999999"
+        );
+    }
 }
