@@ -12,6 +12,68 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
 }
 
+/// Where a plot's data goes: the data ranges and the plot rectangle.
+struct Axes {
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+    left: f64,
+    top: f64,
+    w: f64,
+    h: f64,
+    log_y: bool,
+}
+
+impl Axes {
+    /// The ranges of every series (y as plotted), in the standard rectangle.
+    fn new(series: &[Series], log_y: bool) -> Axes {
+        let mut a = Axes {
+            x0: f64::INFINITY,
+            x1: f64::NEG_INFINITY,
+            y0: f64::INFINITY,
+            y1: f64::NEG_INFINITY,
+            left: 70.0,
+            top: 40.0,
+            w: 480.0,
+            h: 260.0,
+            log_y,
+        };
+        for s in series {
+            for &(x, y) in &s.points {
+                let y = a.ty(y);
+                a.x0 = a.x0.min(x);
+                a.x1 = a.x1.max(x);
+                a.y0 = a.y0.min(y);
+                a.y1 = a.y1.max(y);
+            }
+        }
+        if !(a.x0.is_finite() && a.y0.is_finite()) {
+            (a.x0, a.x1, a.y0, a.y1) = (0.0, 1.0, 0.0, 1.0);
+        }
+        if a.x1 <= a.x0 {
+            a.x1 = a.x0 + 1.0;
+        }
+        if a.y1 <= a.y0 {
+            a.y1 = a.y0 + 1.0;
+        }
+        a
+    }
+
+    /// y as plotted (log10 on a log axis).
+    fn ty(&self, y: f64) -> f64 {
+        if self.log_y { y.max(1e-300).log10() } else { y }
+    }
+
+    fn px(&self, x: f64) -> f64 {
+        self.left + (x - self.x0) / (self.x1 - self.x0) * self.w
+    }
+
+    fn py(&self, y: f64) -> f64 {
+        self.top + (self.y1 - y) / (self.y1 - self.y0) * self.h
+    }
+}
+
 /// A line plot with labelled axes (units in the labels); `log_y` plots log10 of y.
 pub fn line_plot(
     title: &str,
@@ -20,35 +82,8 @@ pub fn line_plot(
     series: &[Series],
     log_y: bool,
 ) -> String {
-    let ty = |y: f64| if log_y { y.max(1e-300).log10() } else { y };
-    let pts: Vec<(f64, f64)> = series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|&(x, y)| (x, ty(y))))
-        .collect();
-    let (mut x0, mut x1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for &(x, y) in &pts {
-        x0 = x0.min(x);
-        x1 = x1.max(x);
-        y0 = y0.min(y);
-        y1 = y1.max(y);
-    }
-    if !(x0.is_finite() && y0.is_finite()) {
-        (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
-    }
-    if x1 <= x0 {
-        x1 = x0 + 1.0;
-    }
-    if y1 <= y0 {
-        y1 = y0 + 1.0;
-    }
-    let (left, top, w, h) = (70.0, 40.0, 480.0, 260.0);
-    let px = |x: f64| left + (x - x0) / (x1 - x0) * w;
-    let py = |y: f64| top + (y1 - y) / (y1 - y0) * h;
+    let a = Axes::new(series, log_y);
+    let (left, top, w, h) = (a.left, a.top, a.w, a.h);
     let mut out = String::new();
     let total_h = top + h + 60.0 + 18.0 * series.len() as f64;
     let _ = write!(
@@ -57,38 +92,7 @@ pub fn line_plot(
         left + w + 30.0,
         esc(title)
     );
-    let sx = tick_step(x1 - x0);
-    for x in ticks(x0, x1, sx) {
-        let _ = write!(
-            out,
-            r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#000"/><text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"##,
-            px(x),
-            top + h,
-            px(x),
-            top + h + 4.0,
-            px(x),
-            top + h + 16.0,
-            fmt_tick(x)
-        );
-    }
-    let sy = tick_step(y1 - y0);
-    for y in ticks(y0, y1, sy) {
-        let label = if log_y {
-            format!("1e{}", fmt_tick(y))
-        } else {
-            fmt_tick(y)
-        };
-        let _ = write!(
-            out,
-            r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#000"/><text x="{:.1}" y="{:.1}" text-anchor="end">{label}</text>"##,
-            left - 4.0,
-            py(y),
-            left,
-            py(y),
-            left - 6.0,
-            py(y) + 4.0
-        );
-    }
+    axis_ticks(&mut out, &a);
     let _ = write!(
         out,
         r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text><text x="16" y="{:.1}" text-anchor="middle" transform="rotate(-90 16 {:.1})">{}</text>"#,
@@ -100,37 +104,77 @@ pub fn line_plot(
         esc(y_label)
     );
     for (k, s) in series.iter().enumerate() {
-        let c = PALETTE[k % PALETTE.len()];
-        let pts: Vec<String> = s
-            .points
-            .iter()
-            .map(|&(x, y)| format!("{:.1},{:.1}", px(x), py(ty(y))))
-            .collect();
-        let _ = write!(
-            out,
-            r#"<polyline class="series" points="{}" fill="none" stroke="{c}" stroke-width="2"/>"#,
-            pts.join(" ")
-        );
-        for p in &s.points {
-            let _ = write!(
-                out,
-                r#"<circle cx="{:.1}" cy="{:.1}" r="3" fill="{c}"/>"#,
-                px(p.0),
-                py(ty(p.1))
-            );
-        }
-        let ly = top + h + 52.0 + 18.0 * k as f64;
-        let _ = write!(
-            out,
-            r#"<line x1="{left}" y1="{ly:.1}" x2="{:.1}" y2="{ly:.1}" stroke="{c}" stroke-width="3"/><text x="{:.1}" y="{:.1}">{}</text>"#,
-            left + 24.0,
-            left + 30.0,
-            ly + 4.0,
-            esc(&s.name)
-        );
+        series_line(&mut out, &a, k, s);
     }
     out.push_str("</svg>\n");
     out
+}
+
+/// The ticks and tick labels of both axes.
+fn axis_ticks(out: &mut String, a: &Axes) {
+    let (left, top, h) = (a.left, a.top, a.h);
+    for x in ticks(a.x0, a.x1, tick_step(a.x1 - a.x0)) {
+        let _ = write!(
+            out,
+            r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#000"/><text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"##,
+            a.px(x),
+            top + h,
+            a.px(x),
+            top + h + 4.0,
+            a.px(x),
+            top + h + 16.0,
+            fmt_tick(x)
+        );
+    }
+    for y in ticks(a.y0, a.y1, tick_step(a.y1 - a.y0)) {
+        let label = if a.log_y {
+            format!("1e{}", fmt_tick(y))
+        } else {
+            fmt_tick(y)
+        };
+        let _ = write!(
+            out,
+            r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#000"/><text x="{:.1}" y="{:.1}" text-anchor="end">{label}</text>"##,
+            left - 4.0,
+            a.py(y),
+            left,
+            a.py(y),
+            left - 6.0,
+            a.py(y) + 4.0
+        );
+    }
+}
+
+/// Series `k`: its line, its points and its legend entry.
+fn series_line(out: &mut String, a: &Axes, k: usize, s: &Series) {
+    let c = PALETTE[k % PALETTE.len()];
+    let pts: Vec<String> = s
+        .points
+        .iter()
+        .map(|&(x, y)| format!("{:.1},{:.1}", a.px(x), a.py(a.ty(y))))
+        .collect();
+    let _ = write!(
+        out,
+        r#"<polyline class="series" points="{}" fill="none" stroke="{c}" stroke-width="2"/>"#,
+        pts.join(" ")
+    );
+    for p in &s.points {
+        let _ = write!(
+            out,
+            r#"<circle cx="{:.1}" cy="{:.1}" r="3" fill="{c}"/>"#,
+            a.px(p.0),
+            a.py(a.ty(p.1))
+        );
+    }
+    let (left, ly) = (a.left, a.top + a.h + 52.0 + 18.0 * k as f64);
+    let _ = write!(
+        out,
+        r#"<line x1="{left}" y1="{ly:.1}" x2="{:.1}" y2="{ly:.1}" stroke="{c}" stroke-width="3"/><text x="{:.1}" y="{:.1}">{}</text>"#,
+        left + 24.0,
+        left + 30.0,
+        ly + 4.0,
+        esc(&s.name)
+    );
 }
 
 /// A histogram of several samples on shared bins over [lo, hi].
