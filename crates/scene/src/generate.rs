@@ -197,10 +197,48 @@ pub fn star(vertices: usize, size: f64) -> Result<Scenario, GenError> {
 }
 
 fn generate_with(params: &GenParams, segment_share: f64) -> Result<Scenario, GenError> {
+    check_params(params)?;
+    let (n, size) = (params.obstacles, params.size);
+    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
+    let counts = vertex_counts(&mut rng, n, params.vertices, segment_share);
+    let margin = size * 0.05;
+    let start = [round(margin), round(rng.random_range(0.1..0.9) * size)];
+    let goal = [
+        round(size - margin),
+        round(rng.random_range(0.1..0.9) * size),
+    ];
+    let reserved = [(start, margin * 0.6), (goal, margin * 0.6)];
+    let (discs, specs) = place_obstacles(&mut rng, &counts, size, &reserved)?;
+    let mut scenario = Scenario {
+        workspace: WorkspaceSpec {
+            min: [0.0, 0.0],
+            max: [size, size],
+        },
+        start,
+        goal,
+        obstacles: specs,
+        robot: None,
+        round: None,
+        time_limit: None,
+    };
+    if let Some(max_speed) = params.max_obstacle_speed {
+        add_motions(&mut rng, &mut scenario, &discs, max_speed);
+        scenario.validate_dynamic().map_err(GenError::Invalid)?;
+    } else {
+        scenario.validate().map_err(GenError::Invalid)?;
+    }
+    Ok(scenario)
+}
+
+/// A disc: centre and radius.
+type Disc = ([f64; 2], f64);
+
+/// Refuses parameters the generator cannot honour: too few vertices for the obstacles, more
+/// than the scenario limits allow, a size or speed out of range.
+fn check_params(params: &GenParams) -> Result<(), GenError> {
     let GenParams {
         obstacles: n,
         vertices: total,
-        seed,
         size,
         ..
     } = *params;
@@ -227,9 +265,12 @@ fn generate_with(params: &GenParams, segment_share: f64) -> Result<Scenario, Gen
     {
         return Err(GenError::BadSpeed);
     }
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    Ok(())
+}
 
-    // Vertex budget: segments take 2, polygons 3 plus a random share of the rest.
+/// Each obstacle's vertex count, in random order: segments take 2, polygons 3 plus a random
+/// share of the rest of the `total` budget.
+fn vertex_counts(rng: &mut ChaCha8Rng, n: usize, total: usize, segment_share: f64) -> Vec<usize> {
     let mut segments = ((n as f64) * segment_share).round() as usize;
     segments = segments.max((3 * n).saturating_sub(total)).min(n);
     if segments == n && total > 2 * n {
@@ -252,21 +293,24 @@ fn generate_with(params: &GenParams, segment_share: f64) -> Result<Scenario, Gen
         let j = rng.random_range(0..=i);
         counts.swap(i, j);
     }
+    counts
+}
 
-    let margin = size * 0.05;
-    let start = [round(margin), round(rng.random_range(0.1..0.9) * size)];
-    let goal = [
-        round(size - margin),
-        round(rng.random_range(0.1..0.9) * size),
-    ];
-    let reserved = [(start, margin * 0.6), (goal, margin * 0.6)];
-
+/// One obstacle of each vertex count, each in a disc clear of the others and of the
+/// `reserved` discs (start and goal), shrinking a disc when it finds no room; the discs and
+/// the obstacles.
+fn place_obstacles(
+    rng: &mut ChaCha8Rng,
+    counts: &[usize],
+    size: f64,
+    reserved: &[Disc],
+) -> Result<(Vec<Disc>, Vec<ObstacleSpec>), GenError> {
     // Radius scale: the discs together cover about a third of the workspace.
-    let base_r = size * 0.33 / (n.max(1) as f64).sqrt();
+    let base_r = size * 0.33 / (counts.len().max(1) as f64).sqrt();
     let gap = size * 0.005;
-    let mut discs: Vec<([f64; 2], f64)> = Vec::new();
-    let mut specs = Vec::with_capacity(n);
-    for &k in &counts {
+    let mut discs: Vec<Disc> = Vec::new();
+    let mut specs = Vec::with_capacity(counts.len());
+    for &k in counts {
         let mut r = base_r * rng.random_range(0.6..1.0);
         let mut placed = None;
         'shrink: for _ in 0..8 {
@@ -283,7 +327,7 @@ fn generate_with(params: &GenParams, segment_share: f64) -> Result<Scenario, Gen
                 if !clear {
                     continue;
                 }
-                let spec = shape(&mut rng, k, c, r);
+                let spec = shape(rng, k, c, r);
                 if spec.build().is_ok() {
                     placed = Some((c, spec));
                     break 'shrink;
@@ -295,25 +339,7 @@ fn generate_with(params: &GenParams, segment_share: f64) -> Result<Scenario, Gen
         discs.push((c, r));
         specs.push(spec);
     }
-    let mut scenario = Scenario {
-        workspace: WorkspaceSpec {
-            min: [0.0, 0.0],
-            max: [size, size],
-        },
-        start,
-        goal,
-        obstacles: specs,
-        robot: None,
-        round: None,
-        time_limit: None,
-    };
-    if let Some(max_speed) = params.max_obstacle_speed {
-        add_motions(&mut rng, &mut scenario, &discs, max_speed);
-        scenario.validate_dynamic().map_err(GenError::Invalid)?;
-    } else {
-        scenario.validate().map_err(GenError::Invalid)?;
-    }
-    Ok(scenario)
+    Ok((discs, specs))
 }
 
 /// Random motions for a generated scenario (see docs/scenario.md for the mix).

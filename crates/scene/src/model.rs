@@ -581,46 +581,7 @@ impl Scenario {
     /// Validates everything, motions included, and builds the dynamic problem.
     pub fn validate_dynamic(&self) -> Result<DynamicProblem, ScenarioError> {
         let problem = self.validate()?;
-        let positive = |path: &str, v: Option<f64>, default: f64| -> Result<f64, ScenarioError> {
-            match v {
-                None => Ok(default),
-                Some(x) if x.is_finite() && x > 0.0 => Ok(x),
-                Some(_) => Err(ScenarioError::Field {
-                    path: path.into(),
-                    message: "must be a positive finite number".into(),
-                }),
-            }
-        };
-        let speed = positive(
-            "robot.speed",
-            self.robot.as_ref().and_then(|r| r.speed),
-            DEFAULT_SPEED,
-        )?;
-        let round = positive("round", self.round, DEFAULT_ROUND)?;
-        let time_limit = positive("time_limit", self.time_limit, DEFAULT_TIME_LIMIT)?;
-        let too_far = |path: String, speed: f64| -> Result<(), ScenarioError> {
-            if speed * round > MAX_MOVE_PER_ROUND {
-                return Err(ScenarioError::Field {
-                    path,
-                    message: format!(
-                        "moves up to {:e} m in a round of {round} s, more than the limit of \
-                         {MAX_MOVE_PER_ROUND} m",
-                        speed * round
-                    ),
-                });
-            }
-            Ok(())
-        };
-        if time_limit / round > MAX_ROUNDS {
-            return Err(ScenarioError::Field {
-                path: "time_limit".into(),
-                message: format!(
-                    "time_limit / round is {:e} rounds, more than the limit of {MAX_ROUNDS}",
-                    time_limit / round
-                ),
-            });
-        }
-        too_far("robot.speed".into(), speed)?;
+        let (speed, round, time_limit) = self.timing()?;
         let ws = *problem.world.workspace();
         let shapes = self.build_obstacles()?;
         let obstacles = self
@@ -628,27 +589,7 @@ impl Scenario {
             .iter()
             .zip(&shapes)
             .enumerate()
-            .map(|(i, (spec, shape))| {
-                let motion = match &spec.motion {
-                    None => Motion::new(Trajectory::Static),
-                    Some(m) => m.build(&format!("obstacles[{i}].motion"))?,
-                };
-                let plain = MovingObstacle::new(shape.clone(), motion.clone());
-                too_far(
-                    format!("obstacles[{i}].motion"),
-                    plain.max_vertex_speed(0.0, time_limit),
-                )?;
-                let bounce = spec.motion.as_ref().is_some_and(MotionSpec::bounce);
-                let moving = if bounce {
-                    MovingObstacle::new(shape.clone(), motion.with_bounce(&ws, plain.reach()))
-                } else {
-                    plain
-                };
-                Ok(match spec.present {
-                    Some([from, until]) => moving.present_only(from, until),
-                    None => moving,
-                })
-            })
+            .map(|(i, (spec, shape))| moving_obstacle(i, spec, shape, &ws, round, time_limit))
             .collect::<Result<Vec<_>, ScenarioError>>()?;
         Ok(DynamicProblem {
             workspace: ws,
@@ -660,6 +601,29 @@ impl Scenario {
             round,
             time_limit,
         })
+    }
+
+    /// The robot's speed, the round and the time limit (defaults where absent), checked: each
+    /// positive, not too many rounds, the robot not too fast for a round.
+    fn timing(&self) -> Result<(f64, f64, f64), ScenarioError> {
+        let speed = positive(
+            "robot.speed",
+            self.robot.as_ref().and_then(|r| r.speed),
+            DEFAULT_SPEED,
+        )?;
+        let round = positive("round", self.round, DEFAULT_ROUND)?;
+        let time_limit = positive("time_limit", self.time_limit, DEFAULT_TIME_LIMIT)?;
+        if time_limit / round > MAX_ROUNDS {
+            return Err(ScenarioError::Field {
+                path: "time_limit".into(),
+                message: format!(
+                    "time_limit / round is {:e} rounds, more than the limit of {MAX_ROUNDS}",
+                    time_limit / round
+                ),
+            });
+        }
+        within_a_round("robot.speed".into(), speed, round)?;
+        Ok((speed, round, time_limit))
     }
 
     /// Validates everything and builds the planning problem.
@@ -704,6 +668,65 @@ impl Scenario {
             radius,
         })
     }
+}
+
+/// A field that must be a positive finite number, or its default when absent.
+fn positive(path: &str, v: Option<f64>, default: f64) -> Result<f64, ScenarioError> {
+    match v {
+        None => Ok(default),
+        Some(x) if x.is_finite() && x > 0.0 => Ok(x),
+        Some(_) => Err(ScenarioError::Field {
+            path: path.into(),
+            message: "must be a positive finite number".into(),
+        }),
+    }
+}
+
+/// Refuses a speed that moves more than [`MAX_MOVE_PER_ROUND`] in one round.
+fn within_a_round(path: String, speed: f64, round: f64) -> Result<(), ScenarioError> {
+    if speed * round > MAX_MOVE_PER_ROUND {
+        return Err(ScenarioError::Field {
+            path,
+            message: format!(
+                "moves up to {:e} m in a round of {round} s, more than the limit of \
+                 {MAX_MOVE_PER_ROUND} m",
+                speed * round
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Obstacle `i` with its motion (bouncing off the workspace walls, present only when the file
+/// says), refused when any vertex moves too far in a round.
+fn moving_obstacle(
+    i: usize,
+    spec: &ObstacleSpec,
+    shape: &Obstacle,
+    ws: &Workspace,
+    round: f64,
+    time_limit: f64,
+) -> Result<MovingObstacle, ScenarioError> {
+    let motion = match &spec.motion {
+        None => Motion::new(Trajectory::Static),
+        Some(m) => m.build(&format!("obstacles[{i}].motion"))?,
+    };
+    let plain = MovingObstacle::new(shape.clone(), motion.clone());
+    within_a_round(
+        format!("obstacles[{i}].motion"),
+        plain.max_vertex_speed(0.0, time_limit),
+        round,
+    )?;
+    let bounce = spec.motion.as_ref().is_some_and(MotionSpec::bounce);
+    let moving = if bounce {
+        MovingObstacle::new(shape.clone(), motion.with_bounce(ws, plain.reach()))
+    } else {
+        plain
+    };
+    Ok(match spec.present {
+        Some([from, until]) => moving.present_only(from, until),
+        None => moving,
+    })
 }
 
 /// An obstacle error before its index is known.
