@@ -90,6 +90,76 @@ struct Side {
 }
 
 impl Side {
+    /// A side starting at p: `sign` +1 for the left of pq, -1 for the right.
+    fn new(p: DVec2, sign: f64) -> Side {
+        Side {
+            path: vec![p],
+            cur: p,
+            done: false,
+            sign,
+        }
+    }
+
+    /// Steps 6-19 on this side: past a segment that cuts pq at `h`, to its end `target` on
+    /// this side (through `h` when the end is not reachable directly).
+    fn past_segment(&mut self, w: &World, memo: &mut Memo, h: DVec2, target: DVec2) {
+        if !w.reach_memo(self.cur, target, memo) {
+            self.push(h);
+        }
+        self.push(target);
+    }
+
+    /// Steps 20-42 on this side: around a polygon that pq first meets at `h` on edge
+    /// `entry_edge`, along its boundary to its vertex farthest out on this side; or straight
+    /// to q when q is already reachable.
+    fn around_polygon(
+        &mut self,
+        w: &World,
+        memo: &mut Memo,
+        poly: &Polygon,
+        (p, q): (DVec2, DVec2),
+        (h, entry_edge): (DVec2, usize),
+    ) {
+        if w.reach_memo(self.cur, q, memo) {
+            self.push(q);
+            self.done = true;
+            return;
+        }
+        let vs = poly.vertices();
+        let mut on_side: Vec<usize> = (0..vs.len())
+            .filter(|&k| {
+                let o = orient(p, q, vs[k]);
+                if self.sign > 0.0 {
+                    o == Ordering::Greater
+                } else {
+                    o == Ordering::Less
+                }
+            })
+            .collect();
+        // Extreme vertex first (the paper's sort by ordinate, for any pq).
+        on_side.sort_by(|&x, &y| {
+            (lateral(p, q, vs[y]) * self.sign)
+                .total_cmp(&(lateral(p, q, vs[x]) * self.sign))
+                .then(x.cmp(&y))
+        });
+        let Some(&extreme) = on_side.first() else {
+            self.push(h);
+            return;
+        };
+        let from = on_side
+            .iter()
+            .copied()
+            .find(|&k| w.reach_memo(self.cur, vs[k], memo))
+            .map_or(From::OnEdge(entry_edge, h), From::Vertex);
+        match from {
+            From::Vertex(k) => self.push(vs[k]),
+            From::OnEdge(_, h) => self.push(h),
+        }
+        for x in walk(poly, from, extreme, p, q, self.sign) {
+            self.push(x);
+        }
+    }
+
     fn push(&mut self, x: DVec2) {
         if self.path.last() != Some(&x) {
             self.path.push(x);
@@ -139,6 +209,18 @@ fn first_contact(o: &Obstacle, p: DVec2, q: DVec2) -> Option<(f64, DVec2, usize)
         }
     }
     best
+}
+
+/// Step 5: the obstacles that cut pq, in order along pq: (parameter of the first contact,
+/// obstacle, contact point, edge).
+fn cut_obstacles(w: &World, p: DVec2, q: DVec2) -> Vec<(f64, usize, DVec2, usize)> {
+    let seg_box = ppide_geometry::Aabb::of_segment(p, q);
+    let mut cut: Vec<(f64, usize, DVec2, usize)> = (0..w.obstacles().len())
+        .filter(|&i| w.aabb(i).overlaps(&seg_box) && w.blocks(i, p, q))
+        .filter_map(|i| first_contact(&w.obstacles()[i], p, q).map(|(t, h, e)| (t, i, h, e)))
+        .collect();
+    cut.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    cut
 }
 
 /// Where a walk along a polygon's boundary starts: a vertex, or the entry point h on an edge.
@@ -221,29 +303,8 @@ impl Ctx<'_> {
         if w.reach_memo(p, q, memo) {
             return (vec![p, q], vec![p, q]);
         }
-        // Step 5: the obstacles that cut pq, in order along pq.
-        let seg_box = ppide_geometry::Aabb::of_segment(p, q);
-        let mut cut: Vec<(f64, usize, DVec2, usize)> = (0..w.obstacles().len())
-            .filter(|&i| w.aabb(i).overlaps(&seg_box) && w.blocks(i, p, q))
-            .filter_map(|i| first_contact(&w.obstacles()[i], p, q).map(|(t, h, e)| (t, i, h, e)))
-            .collect();
-        cut.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-
-        let mut sides = [
-            Side {
-                path: vec![p],
-                cur: p,
-                done: false,
-                sign: 1.0,
-            },
-            Side {
-                path: vec![p],
-                cur: p,
-                done: false,
-                sign: -1.0,
-            },
-        ];
-        for &(_, i, h, entry_edge) in &cut {
+        let mut sides = [Side::new(p, 1.0), Side::new(p, -1.0)];
+        for (_, i, h, entry_edge) in cut_obstacles(w, p, q) {
             match &w.obstacles()[i] {
                 // Steps 6-19.
                 Obstacle::Linear(s) => {
@@ -254,58 +315,16 @@ impl Ctx<'_> {
                         (b, a)
                     };
                     for (side, target) in sides.iter_mut().zip([left, right]) {
-                        if side.done {
-                            continue;
+                        if !side.done {
+                            side.past_segment(w, memo, h, target);
                         }
-                        if !w.reach_memo(side.cur, target, memo) {
-                            side.push(h);
-                        }
-                        side.push(target);
                     }
                 }
                 // Steps 20-42.
                 Obstacle::Planar(poly) => {
                     for side in sides.iter_mut() {
-                        if side.done {
-                            continue;
-                        }
-                        if w.reach_memo(side.cur, q, memo) {
-                            side.push(q);
-                            side.done = true;
-                            continue;
-                        }
-                        let vs = poly.vertices();
-                        let mut on_side: Vec<usize> = (0..vs.len())
-                            .filter(|&k| {
-                                let o = orient(p, q, vs[k]);
-                                if side.sign > 0.0 {
-                                    o == Ordering::Greater
-                                } else {
-                                    o == Ordering::Less
-                                }
-                            })
-                            .collect();
-                        // Extreme vertex first (the paper's sort by ordinate, for any pq).
-                        on_side.sort_by(|&x, &y| {
-                            (lateral(p, q, vs[y]) * side.sign)
-                                .total_cmp(&(lateral(p, q, vs[x]) * side.sign))
-                                .then(x.cmp(&y))
-                        });
-                        let Some(&extreme) = on_side.first() else {
-                            side.push(h);
-                            continue;
-                        };
-                        let from = on_side
-                            .iter()
-                            .copied()
-                            .find(|&k| w.reach_memo(side.cur, vs[k], memo))
-                            .map_or(From::OnEdge(entry_edge, h), From::Vertex);
-                        match from {
-                            From::Vertex(k) => side.push(vs[k]),
-                            From::OnEdge(_, h) => side.push(h),
-                        }
-                        for x in walk(poly, from, extreme, p, q, side.sign) {
-                            side.push(x);
+                        if !side.done {
+                            side.around_polygon(w, memo, poly, (p, q), (h, entry_edge));
                         }
                     }
                 }
