@@ -191,56 +191,22 @@ impl Net {
         let mut jac = Mat::<f64>::zeros(n, p);
         let mut row = vec![0.0; p];
         let mut e = vec![0.0; n];
+        let stop = |curve: Vec<f64>, stop: StopReason| BpTraining { mse: curve, stop };
         for _ in 0..cfg.epochs {
             if mse <= cfg.goal {
-                return BpTraining {
-                    mse: curve,
-                    stop: StopReason::Goal,
-                };
+                return stop(curve, StopReason::Goal);
             }
-            for (i, (x, t)) in xs.iter().zip(ts).enumerate() {
-                e[i] = t - self.eval(x, Some(&mut row));
-                for (j, v) in row.iter().enumerate() {
-                    jac[(i, j)] = *v;
-                }
-            }
+            self.jacobian(xs, ts, &mut jac, &mut row, &mut e);
+            let jte = transpose_times(&jac, &e);
             // Gradient of the sum of squared errors: 2 J^T e.
-            let grad = 2.0
-                * (0..p)
-                    .map(|j| (0..n).map(|i| jac[(i, j)] * e[i]).sum::<f64>().powi(2))
-                    .sum::<f64>()
-                    .sqrt();
+            let grad = 2.0 * jte.iter().map(|g| g.powi(2)).sum::<f64>().sqrt();
             if grad < cfg.min_grad {
-                return BpTraining {
-                    mse: curve,
-                    stop: StopReason::MinGrad,
-                };
+                return stop(curve, StopReason::MinGrad);
             }
-            // With fewer samples than weights, solve the n×n system of the identity
-            // (J^T J + mu I)^-1 J^T = J^T (J J^T + mu I)^-1.
-            let jjt = &jac * jac.transpose();
-            let jtj = (n >= p).then(|| jac.transpose() * &jac);
-            let jte: Vec<f64> = (0..p)
-                .map(|j| (0..n).map(|i| jac[(i, j)] * e[i]).sum())
-                .collect();
+            let normal = Normal::new(&jac, jte);
+            // Raise the damping until a step lowers the MSE.
             loop {
-                let dx: Option<Vec<f64>> = match &jtj {
-                    None => {
-                        let k =
-                            Mat::from_fn(n, n, |i, j| jjt[(i, j)] + if i == j { mu } else { 0.0 });
-                        spd_solve(&k, &e).map(|s| {
-                            (0..p)
-                                .map(|j| (0..n).map(|i| jac[(i, j)] * s[i]).sum())
-                                .collect()
-                        })
-                    }
-                    Some(jtj) => {
-                        let k =
-                            Mat::from_fn(p, p, |i, j| jtj[(i, j)] + if i == j { mu } else { 0.0 });
-                        spd_solve(&k, &jte)
-                    }
-                };
-                if let Some(dx) = dx {
+                if let Some(dx) = normal.step(&jac, &e, mu) {
                     let old = self.w.clone();
                     for (w, d) in self.w.iter_mut().zip(&dx) {
                         *w += d;
@@ -255,17 +221,72 @@ impl Net {
                 }
                 mu *= cfg.mu_inc;
                 if mu > cfg.mu_max {
-                    return BpTraining {
-                        mse: curve,
-                        stop: StopReason::MuMax,
-                    };
+                    return stop(curve, StopReason::MuMax);
                 }
             }
             curve.push(mse);
         }
-        BpTraining {
-            mse: curve,
-            stop: StopReason::Epochs,
+        stop(curve, StopReason::Epochs)
+    }
+
+    /// The Jacobian of the outputs by the weights (a row per sample) into `jac`, and the
+    /// errors into `e`.
+    fn jacobian(
+        &self,
+        xs: &[Vec<f64>],
+        ts: &[f64],
+        jac: &mut Mat<f64>,
+        row: &mut [f64],
+        e: &mut [f64],
+    ) {
+        for (i, (x, t)) in xs.iter().zip(ts).enumerate() {
+            e[i] = t - self.eval(x, Some(row));
+            for (j, v) in row.iter().enumerate() {
+                jac[(i, j)] = *v;
+            }
+        }
+    }
+}
+
+/// J^T v.
+fn transpose_times(jac: &Mat<f64>, v: &[f64]) -> Vec<f64> {
+    (0..jac.ncols())
+        .map(|j| (0..jac.nrows()).map(|i| jac[(i, j)] * v[i]).sum())
+        .collect()
+}
+
+/// One epoch's normal equations, for every damping tried in it.
+struct Normal {
+    /// J J^T (n × n).
+    jjt: Mat<f64>,
+    /// J^T J (p × p), when there are at least as many samples as weights.
+    jtj: Option<Mat<f64>>,
+    /// J^T e.
+    jte: Vec<f64>,
+}
+
+impl Normal {
+    fn new(jac: &Mat<f64>, jte: Vec<f64>) -> Normal {
+        let (n, p) = (jac.nrows(), jac.ncols());
+        Normal {
+            jjt: jac * jac.transpose(),
+            jtj: (n >= p).then(|| jac.transpose() * jac),
+            jte,
+        }
+    }
+
+    /// The step (J^T J + mu I)^-1 J^T e; `None` when the system is singular. With fewer samples
+    /// than weights it solves the n×n system of the identity
+    /// (J^T J + mu I)^-1 J^T = J^T (J J^T + mu I)^-1.
+    fn step(&self, jac: &Mat<f64>, e: &[f64], mu: f64) -> Option<Vec<f64>> {
+        let damped = |m: &Mat<f64>| {
+            Mat::from_fn(m.nrows(), m.ncols(), |i, j| {
+                m[(i, j)] + if i == j { mu } else { 0.0 }
+            })
+        };
+        match &self.jtj {
+            None => spd_solve(&damped(&self.jjt), e).map(|s| transpose_times(jac, &s)),
+            Some(jtj) => spd_solve(&damped(jtj), &self.jte),
         }
     }
 }
