@@ -314,6 +314,39 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
         problem.start.distance(problem.goal)
     );
     out!("");
+    let drawn = compare_planners(&problem)?;
+    out!("");
+    out!("R = length / |pq| (the paper's R); visgraph is the exact optimum.");
+    std::fs::create_dir_all(out).map_err(|e| Failure {
+        code: 3,
+        message: format!("{}: {e}", out.display()),
+    })?;
+    let at = |name: &str| out.join(name).to_string_lossy().into_owned();
+    let plan_svg = at("ppide-default-plan.svg");
+    let svg = ppide_viz::plan_svg(
+        "default scenario: every planner",
+        &problem.world,
+        problem.start,
+        problem.goal,
+        &drawn,
+    );
+    write_file(&plan_svg, &svg)?;
+    let (strip, replay) = (
+        at("ppide-default-strip.svg"),
+        at("ppide-default-replay.html"),
+    );
+    default_dynamic(&strip, &replay)?;
+    out!("wrote {plan_svg}");
+    out!("wrote {strip}");
+    out!("wrote {replay} (open it in a browser)");
+    out!(
+        "Plan your own: ppide gen --obstacles 10 --vertices 50 --seed 1 > s.json && ppide plan s.json"
+    );
+    Ok(())
+}
+
+/// The comparison table of every static planner on `problem`; the paths, for the picture.
+fn compare_planners(problem: &Problem) -> Result<Vec<ppide_viz::PlannedPath>, Failure> {
     out!(
         "{:<14} {:>10} {:>7} {:>5} {:>8} {:>9} {:>10}",
         "planner",
@@ -331,7 +364,7 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
     ];
     let mut drawn = Vec::new();
     for p in &planners {
-        let (plan, micros) = run(p.as_ref(), &problem)?;
+        let (plan, micros) = run(p.as_ref(), problem)?;
         drawn.push(ppide_viz::PlannedPath {
             name: p.name().to_string(),
             path: plan.path.clone(),
@@ -347,22 +380,12 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
             micros
         );
     }
-    out!("");
-    out!("R = length / |pq| (the paper's R); visgraph is the exact optimum.");
-    std::fs::create_dir_all(out).map_err(|e| Failure {
-        code: 3,
-        message: format!("{}: {e}", out.display()),
-    })?;
-    let at = |name: &str| out.join(name).to_string_lossy().into_owned();
-    let plan_svg = at("ppide-default-plan.svg");
-    let svg = ppide_viz::plan_svg(
-        "default scenario: every planner",
-        &problem.world,
-        problem.start,
-        problem.goal,
-        &drawn,
-    );
-    write_file(&plan_svg, &svg)?;
+    Ok(drawn)
+}
+
+/// The default dynamic scenario run by PPIDE with BP: its strip and replay written, and one
+/// line about the run.
+fn default_dynamic(strip: &str, replay: &str) -> Result<(), Failure> {
     let dynamic = Scenario::from_json(DEFAULT_DYNAMIC)
         .and_then(|s| s.validate_dynamic())
         .map_err(|e| Failure::input(e.to_string()))?;
@@ -372,15 +395,13 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
     ));
     let (report, trace) = ppide_planner::run(&dynamic, &cfg, true);
     let trace = trace.ok_or_else(|| Failure::input("no trace"))?;
-    let replay = at("ppide-default-replay.html");
-    let strip = at("ppide-default-strip.svg");
     write_file(
-        &replay,
+        replay,
         &ppide_viz::replay_html("default dynamic scenario", &trace)
             .map_err(|e| Failure::input(e.to_string()))?,
     )?;
     write_file(
-        &strip,
+        strip,
         &ppide_viz::strip_svg("default dynamic scenario", &trace)
             .map_err(|e| Failure::input(e.to_string()))?,
     )?;
@@ -393,12 +414,6 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
         report.ratio,
         report.collisions,
         report.min_clearance.unwrap_or(f64::INFINITY)
-    );
-    out!("wrote {plan_svg}");
-    out!("wrote {strip}");
-    out!("wrote {replay} (open it in a browser)");
-    out!(
-        "Plan your own: ppide gen --obstacles 10 --vertices 50 --seed 1 > s.json && ppide plan s.json"
     );
     Ok(())
 }
