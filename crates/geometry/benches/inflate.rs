@@ -396,68 +396,109 @@ fn report(fams: &[Family]) {
     for f in fams {
         for &delta in &DELTAS {
             let (kept, kept_seeds, skipped) = grown_worlds(f, delta);
+            let skipped_names: Vec<String> = skipped.iter().map(|&i| seed_name(f, i)).collect();
+            let seeds = format!(
+                "{}/{}{}",
+                kept.len(),
+                f.problems.len(),
+                if skipped.is_empty() {
+                    String::new()
+                } else {
+                    format!(" (skipped: {})", skipped_names.join(", "))
+                }
+            );
             for (mi, m) in MEANS.iter().enumerate() {
-                let mut pieces = 0;
-                let mut verts = 0;
-                let mut holes = 0;
-                let mut samples = 0;
-                let mut bad = 0;
-                let mut excess = f64::NEG_INFINITY;
-                for (i, p) in f.problems.iter().enumerate() {
-                    let grown = m.grow(p.world.obstacles(), delta);
-                    pieces += grown.len();
-                    verts += vertex_count(&grown);
-                    if *m == Means::IOverlay {
-                        holes += io_grow(p.world.obstacles(), delta, true).1;
-                    }
-                    let (n, b, e) = oracle(p.world.obstacles(), &grown, delta, 1000 + i as u64);
-                    samples += n;
-                    bad += b;
-                    excess = excess.max(e);
-                }
-                let mut paper = (0, 0, 0.0);
-                let mut vis = (0, 0.0);
-                for (worlds, &i) in kept.iter().zip(&kept_seeds) {
-                    let p = &f.problems[i];
-                    let w = &worlds[mi];
-                    if let Ok(plan) = PaperSearch::default().plan(w, p.start, p.goal) {
-                        paper = (
-                            paper.0 + 1,
-                            paper.1 + plan.fallback as usize,
-                            paper.2 + plan.length(),
-                        );
-                    }
-                    if let Some(l) = outcome(&Visgraph.plan(w, p.start, p.goal)) {
-                        vis = (vis.0 + 1, vis.1 + l);
-                    }
-                }
-                let skipped_names: Vec<String> = skipped.iter().map(|&i| seed_name(f, i)).collect();
+                let g = Grown::measure(f, *m, delta);
+                let worlds: Vec<(&World, &Problem)> = kept
+                    .iter()
+                    .zip(&kept_seeds)
+                    .map(|(worlds, &i)| (&worlds[mi], &f.problems[i]))
+                    .collect();
+                let (paper, vis) = plan_totals(&worlds);
                 println!(
-                    "| {} | {delta} | {} | {pieces} | {verts} | {} | {}/{}{} | {}, {}, {:.3} | {}, {:.3} | {samples} | {bad} | {:.2} |",
+                    "| {} | {delta} | {} | {} | {} | {} | {seeds} | {}, {}, {:.3} | {}, {:.3} | {} | {} | {:.2} |",
                     f.name,
                     m.name(),
+                    g.pieces,
+                    g.verts,
                     if *m == Means::IOverlay {
-                        holes.to_string()
+                        g.holes.to_string()
                     } else {
                         "–".into()
-                    },
-                    kept.len(),
-                    f.problems.len(),
-                    if skipped.is_empty() {
-                        String::new()
-                    } else {
-                        format!(" (skipped: {})", skipped_names.join(", "))
                     },
                     paper.0,
                     paper.1,
                     paper.2,
                     vis.0,
                     vis.1,
-                    excess * 1000.0
+                    g.samples,
+                    g.bad,
+                    g.excess * 1000.0
                 );
             }
         }
     }
+    report_rounding(fams);
+}
+
+/// One means' grown obstacles over a family at one δ: sizes, and the oracle's verdict.
+struct Grown {
+    pieces: usize,
+    verts: usize,
+    holes: usize,
+    samples: usize,
+    bad: usize,
+    excess: f64,
+}
+
+impl Grown {
+    fn measure(f: &Family, m: Means, delta: f64) -> Grown {
+        let mut g = Grown {
+            pieces: 0,
+            verts: 0,
+            holes: 0,
+            samples: 0,
+            bad: 0,
+            excess: f64::NEG_INFINITY,
+        };
+        for (i, p) in f.problems.iter().enumerate() {
+            let grown = m.grow(p.world.obstacles(), delta);
+            g.pieces += grown.len();
+            g.verts += vertex_count(&grown);
+            if m == Means::IOverlay {
+                g.holes += io_grow(p.world.obstacles(), delta, true).1;
+            }
+            let (n, b, e) = oracle(p.world.obstacles(), &grown, delta, 1000 + i as u64);
+            g.samples += n;
+            g.bad += b;
+            g.excess = g.excess.max(e);
+        }
+        g
+    }
+}
+
+/// The paper's search and the optimum on grown worlds: (found, fallbacks, Σ length) and
+/// (found, Σ length).
+fn plan_totals(worlds: &[(&World, &Problem)]) -> ((usize, usize, f64), (usize, f64)) {
+    let mut paper = (0, 0, 0.0);
+    let mut vis = (0, 0.0);
+    for &(w, p) in worlds {
+        if let Ok(plan) = PaperSearch::default().plan(w, p.start, p.goal) {
+            paper = (
+                paper.0 + 1,
+                paper.1 + plan.fallback as usize,
+                paper.2 + plan.length(),
+            );
+        }
+        if let Some(l) = outcome(&Visgraph.plan(w, p.start, p.goal)) {
+            vis = (vis.0 + 1, vis.1 + l);
+        }
+    }
+    (paper, vis)
+}
+
+/// How far short of δ i_overlay's raw rounding falls.
+fn report_rounding(fams: &[Family]) {
     println!("\n## raw i_overlay rounding (radius δ/cos(step/2), no allowance)\n");
     for f in fams {
         for &delta in &DELTAS {
