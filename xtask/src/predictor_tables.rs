@@ -179,6 +179,16 @@ pub fn markdown() -> String {
         seed: TABLE_SEED,
         ..Settings::default()
     };
+    settings_paragraph(&mut out, &settings);
+    predictor_tables(&mut out, &settings);
+    bp_seeds(&mut out, &settings);
+    framings(&mut out, &settings);
+    fig6(&mut out);
+    out
+}
+
+/// The series and every predictor's settings.
+fn settings_paragraph(out: &mut String, settings: &Settings) {
     let lm = LmConfig::default();
     let framing = match settings.framing {
         Framing::Time => "time (input: the round number)".to_string(),
@@ -206,6 +216,10 @@ pub fn markdown() -> String {
         lm.mu_inc,
         lm.mu_max
     );
+}
+
+/// Ours beside the paper's for BP and RBF (Tables 1 and 2), and the baselines.
+fn predictor_tables(out: &mut String, settings: &Settings) {
     for (title, kind, paper) in [
         ("Table 1: BP network", PredictorKind::Bp, Some(&TABLE1_BP)),
         (
@@ -234,9 +248,9 @@ pub fn markdown() -> String {
             None,
         ),
     ] {
-        let r = rows(kind, &settings);
+        let r = rows(kind, settings);
         let _ = writeln!(out, "### {title}\n\nOurs:\n");
-        table(&mut out, &r);
+        table(out, &r);
         let m = mean_errors(&r);
         let _ = writeln!(
             out,
@@ -254,11 +268,14 @@ pub fn markdown() -> String {
                 num(pm[1]),
                 num(pm[2])
             );
-            paper_table(&mut out, paper);
+            paper_table(out, paper);
         }
         out.push('\n');
     }
+}
 
+/// BP's mean and worst errors over [`BP_SEEDS`], per round.
+fn bp_seeds(out: &mut String, settings: &Settings) {
     let _ = writeln!(
         out,
         "### The BP network over {} seeds\n\nIts result depends on the initial weights, so one seed proves little. \
@@ -268,7 +285,7 @@ pub fn markdown() -> String {
         BP_SEEDS.end()
     );
     out.push_str("| Round | mean \\|X1 - X1*\\| | worst | mean \\|X2 - X2*\\| | worst | mean D | worst |\n|---|---|---|---|---|---|---|\n");
-    for (round, mean, worst) in bp_seed_summary(&settings) {
+    for (round, mean, worst) in bp_seed_summary(settings) {
         let _ = writeln!(
             out,
             "| {round} | {} | {} | {} | {} | {} | {} |",
@@ -280,7 +297,10 @@ pub fn markdown() -> String {
             num(worst[2])
         );
     }
+}
 
+/// Each framing's mean errors, for BP and RBF.
+fn framings(out: &mut String, settings: &Settings) {
     out.push_str("\n### Framing: which input the networks see\n\n");
     out.push_str(
         "The paper says R = 6 inputs, but its predictions start at round 6 with only 5 samples \
@@ -304,7 +324,7 @@ pub fn markdown() -> String {
                     framing,
                     window,
                     seed,
-                    ..settings
+                    ..*settings
                 };
                 for r in rows(kind, &s) {
                     let e = errors(&r);
@@ -318,8 +338,8 @@ pub fn markdown() -> String {
             }
             let m = sum.map(|v| v / count.max(1) as f64);
             let name = match framing {
-                Framing::Time => "time".to_string(),
-                Framing::Window => format!("window {window}"),
+                Framing::Time => framing.to_string(),
+                Framing::Window => format!("{framing} {window}"),
             };
             let _ = writeln!(
                 out,
@@ -332,7 +352,10 @@ pub fn markdown() -> String {
             );
         }
     }
+}
 
+/// The pictures, and Fig. 6's training curves as a table.
+fn fig6(out: &mut String) {
     out.push_str(
         "\nPredicted against true positions: ![Table 1 (BP)](images/table1-bp.svg) \
          ![Table 2 (RBF)](images/table2-rbf.svg)\n",
@@ -356,7 +379,6 @@ pub fn markdown() -> String {
             cell(&curves[1])
         );
     }
-    out
 }
 
 /// The BP training curves of the round-6 predictions of X1 and X2 (seed 1).
