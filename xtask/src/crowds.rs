@@ -4,7 +4,7 @@
 
 use ppide_pedestrians::{BENCHMARKS, ImportOptions, import, parse};
 use ppide_planner::{Forecast, SimConfig, run};
-use ppide_predict::{PredictorKind, Settings};
+use ppide_predict::PredictorKind;
 use ppide_scene::DynamicProblem;
 use rayon::prelude::*;
 use std::fmt::Write;
@@ -60,6 +60,49 @@ struct Row {
     min_clearance: f64,
 }
 
+impl Row {
+    /// The crossings of `problems` with `cfg`, summed up.
+    fn run(problems: &[(usize, DynamicProblem)], cfg: &SimConfig) -> Row {
+        let reports: Vec<_> = problems
+            .par_iter()
+            .map(|(_, p)| run(p, cfg, false).0)
+            .collect();
+        let mut row = Row {
+            runs: reports.len(),
+            success: 0,
+            collided: 0,
+            times: Vec::new(),
+            min_clearance: f64::INFINITY,
+        };
+        for r in &reports {
+            row.success += usize::from(r.reached && r.collisions == 0);
+            row.collided += usize::from(r.collisions > 0);
+            if r.reached {
+                row.times.push(r.travel_time);
+            }
+            row.min_clearance = row
+                .min_clearance
+                .min(r.min_clearance.unwrap_or(f64::INFINITY));
+        }
+        row
+    }
+
+    /// The table row of benchmark `name` with predictions from `forecast`.
+    fn markdown(&self, name: &str, forecast: &Forecast) -> String {
+        let mean = self.times.iter().sum::<f64>() / self.times.len().max(1) as f64;
+        format!(
+            "| {name} | {} | {} | {}/{} | {} | {:.1} | {:.3} |",
+            forecast.name(),
+            self.runs,
+            self.success,
+            self.runs,
+            self.collided,
+            mean,
+            self.min_clearance
+        )
+    }
+}
+
 /// The crossings section of docs/pedestrians.md, and the replay of [`REPLAY`].
 pub fn markdown(progress: &dyn Fn(&str)) -> (String, Option<String>) {
     let mut out = String::new();
@@ -81,58 +124,20 @@ pub fn markdown(progress: &dyn Fn(&str)) -> (String, Option<String>) {
         let problems = crossings(files);
         for kind in FORECASTS {
             let clock = std::time::Instant::now();
-            let forecast = kind.map_or(Forecast::Oracle, |k| {
-                Forecast::Predictor(k, Settings::default())
-            });
+            let forecast = crate::table3::forecast(kind);
             let cfg = SimConfig::ppide(forecast);
-            let reports: Vec<_> = problems
-                .par_iter()
-                .map(|(_, p)| run(p, &cfg, false).0)
-                .collect();
-            let mut row = Row {
-                runs: reports.len(),
-                success: 0,
-                collided: 0,
-                times: Vec::new(),
-                min_clearance: f64::INFINITY,
-            };
-            for r in &reports {
-                row.success += usize::from(r.reached && r.collisions == 0);
-                row.collided += usize::from(r.collisions > 0);
-                if r.reached {
-                    row.times.push(r.travel_time);
-                }
-                row.min_clearance = row
-                    .min_clearance
-                    .min(r.min_clearance.unwrap_or(f64::INFINITY));
-            }
-            let mean = row.times.iter().sum::<f64>() / row.times.len().max(1) as f64;
             let _ = writeln!(
                 out,
-                "| {name} | {} | {} | {}/{} | {} | {:.1} | {:.3} |",
-                kind.map_or("oracle", |k| k.name()),
-                row.runs,
-                row.success,
-                row.runs,
-                row.collided,
-                mean,
-                row.min_clearance
+                "{}",
+                Row::run(&problems, &cfg).markdown(name, &forecast)
             );
             progress(&format!(
                 "crowds {name} {}: {:.1} s",
-                kind.map_or("oracle", |k| k.name()),
+                forecast.name(),
                 clock.elapsed().as_secs_f64()
             ));
-            if name == REPLAY.0
-                && kind == Some(PredictorKind::Ar)
-                && let Some((_, p)) = problems.iter().find(|(k, _)| *k == REPLAY.1)
-                && let (_, Some(trace)) = run(p, &cfg, true)
-            {
-                replay = ppide_viz::replay_html(
-                    &format!("{name}, crossing {} (recorded pedestrians)", REPLAY.1),
-                    &trace,
-                )
-                .ok();
+            if name == REPLAY.0 && kind == Some(PredictorKind::Ar) {
+                replay = crossing_replay(name, &problems, &cfg);
             }
         }
     }
@@ -143,4 +148,21 @@ pub fn markdown(progress: &dyn Fn(&str)) -> (String, Option<String>) {
         REPLAY.0, REPLAY.1, REPLAY_PATH
     );
     (out, replay)
+}
+
+/// The replay of crossing `REPLAY.1` of benchmark `name`, if it has one.
+fn crossing_replay(
+    name: &str,
+    problems: &[(usize, DynamicProblem)],
+    cfg: &SimConfig,
+) -> Option<String> {
+    let (_, p) = problems.iter().find(|(k, _)| *k == REPLAY.1)?;
+    let (_, Some(trace)) = run(p, cfg, true) else {
+        return None;
+    };
+    ppide_viz::replay_html(
+        &format!("{name}, crossing {} (recorded pedestrians)", REPLAY.1),
+        &trace,
+    )
+    .ok()
 }

@@ -71,10 +71,15 @@ const ROWS_TIMED: [Row; 7] = [
     Row::timed(Some(PredictorKind::Ar), 0.0, 0.05),
 ];
 
-fn config(planner: Which, row: &Row) -> SimConfig {
-    let forecast = row.kind.map_or(Forecast::Oracle, |k| {
+/// The oracle (`None`) or a predictor with the default settings.
+pub(crate) fn forecast(kind: Option<PredictorKind>) -> Forecast {
+    kind.map_or(Forecast::Oracle, |k| {
         Forecast::Predictor(k, Settings::default())
-    });
+    })
+}
+
+fn config(planner: Which, row: &Row) -> SimConfig {
+    let forecast = forecast(row.kind);
     let mut c = match planner {
         Which::Ppide => SimConfig::ppide(forecast),
         Which::Astar => SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", forecast),
@@ -132,7 +137,7 @@ fn rows(
         };
         progress(&format!(
             "table 3, {n} obstacles, {} {} radius {} noise {}: {:.1} s",
-            row.kind.map_or("oracle", |k| k.name()),
+            forecast(row.kind).name(),
             row.safety,
             row.radius,
             row.noise,
@@ -242,7 +247,9 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> (String, crate::Files) {
         }
         let ratios: Vec<(String, Vec<f64>)> = results
             .iter()
-            .filter(|(s, _)| s.radius == 0.0 && s.sensor_noise == 0.0 && s.predictor != "oracle")
+            .filter(|(s, _)| {
+                s.radius == 0.0 && s.sensor_noise == 0.0 && s.predictor != Forecast::Oracle.name()
+            })
             .filter(|(s, _)| s.safety != Safety::Snapshot)
             .map(|(s, r)| {
                 (
@@ -350,7 +357,7 @@ fn sweep_markdown(progress: &dyn Fn(&str)) -> (String, String) {
     for kind in [None, Some(PredictorKind::Ar), Some(PredictorKind::Bp)] {
         for safety in Safety::ALL {
             let clock = std::time::Instant::now();
-            let name = kind.map_or("oracle", |k| k.name());
+            let name = forecast(kind).name();
             let _ = write!(out, "| {name} | {safety} |");
             let mut points = Vec::new();
             for f in SWEEP_FRACTIONS {
