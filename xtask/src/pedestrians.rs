@@ -623,7 +623,14 @@ pub fn slow_markdown(fast: &[Row], slow: &[Row]) -> String {
     );
     score_table(&mut out, slow);
     let all: Vec<&Row> = fast.iter().chain(slow).collect();
-    let cv = &fast[0];
+    verdict(&mut out, &all, &fast[0]);
+    increments_note(&mut out, &all);
+    fit_times(&mut out, &all);
+    out
+}
+
+/// The best methods, and which beat constant velocity (`cv`).
+fn verdict(out: &mut String, all: &[&Row], cv: &Row) {
     let best_ade = all
         .iter()
         .min_by(|a, b| a.ade().total_cmp(&b.ade()))
@@ -668,6 +675,10 @@ pub fn slow_markdown(fast: &[Row], slow: &[Row]) -> String {
             format!("Better on one of the two only: {}.", one.join("; "))
         }
     );
+}
+
+/// What increments do for the networks.
+fn increments_note(out: &mut String, all: &[&Row]) {
     let by_label = |label: &str| all.iter().find(|r| r.method.label() == label);
     for kind in ["bp", "rbf"] {
         if let (Some(p), Some(i)) = (
@@ -687,6 +698,10 @@ pub fn slow_markdown(fast: &[Row], slow: &[Row]) -> String {
             );
         }
     }
+}
+
+/// Every method's fit time (measured, not checked).
+fn fit_times(out: &mut String, all: &[&Row]) {
     out.push_str("\n\n");
     out.push_str("## Fit time\n\n");
     out.push_str(
@@ -702,7 +717,6 @@ pub fn slow_markdown(fast: &[Row], slow: &[Row]) -> String {
             r.micros_per_window()
         );
     }
-    out
 }
 
 /// The whole file, given its three parts.
@@ -818,34 +832,13 @@ pub fn picture(data: &[Benchmark]) -> String {
                 .collect()
         })
         .collect();
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    let all = tracks
-        .iter()
-        .flat_map(|t| t.points.iter())
-        .chain(preds.iter().flatten().flatten());
-    for p in all {
-        x0 = x0.min(p[0]);
-        x1 = x1.max(p[0]);
-        y0 = y0.min(p[1]);
-        y1 = y1.max(p[1]);
-    }
-    if x0 > x1 {
-        (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
-    }
-    let margin = 0.5;
-    let (x0, x1, y0, y1) = (x0 - margin, x1 + margin, y0 - margin, y1 + margin);
-    let width = 720.0;
-    let scale = width / (x1 - x0);
-    let (left, top) = (10.0, 40.0);
-    let height = (y1 - y0) * scale;
-    let px = |x: f64| left + (x - x0) * scale;
-    let py = |y: f64| top + (y1 - y) * scale;
-    let poly = |pts: &[[f64; 2]]| -> String {
-        pts.iter()
-            .map(|p| format!("{:.1},{:.1}", px(p[0]), py(p[1])))
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
+    let v = View::fit(
+        tracks
+            .iter()
+            .flat_map(|t| t.points.iter())
+            .chain(preds.iter().flatten().flatten()),
+    );
+    let (left, top, width, height) = (v.left, v.top, v.width, v.height);
     let legend_h = 20.0 * (methods.len() + 2) as f64;
     let total_h = top + height + 30.0 + legend_h;
     let mut out = String::new();
@@ -857,48 +850,122 @@ pub fn picture(data: &[Benchmark]) -> String {
         first + 10 * (protocol.len() as i64 - 1),
     );
     for (t, p) in tracks.iter().zip(&preds) {
-        let (obs, truth) = t.points.split_at(protocol.observed);
-        let mut truth_line = vec![obs[obs.len() - 1]];
-        truth_line.extend_from_slice(truth);
-        let _ = write!(
-            out,
-            r##"<polyline points="{}" fill="none" stroke="#000" stroke-width="1.4"/>"##,
-            poly(&truth_line)
-        );
-        for (k, pred) in p.iter().enumerate() {
-            let mut line = vec![obs[obs.len() - 1]];
-            line.extend_from_slice(pred);
-            let _ = write!(
-                out,
-                r##"<polyline points="{}" fill="none" stroke="{}" stroke-width="2"{}/>"##,
-                poly(&line),
-                ppide_viz::PALETTE[k],
-                DASHES[k]
-            );
-        }
-        let _ = write!(
-            out,
-            r##"<polyline points="{}" fill="none" stroke="#777" stroke-width="1.5"/>"##,
-            poly(obs)
-        );
-        for q in obs {
-            let _ = write!(
-                out,
-                r##"<circle cx="{:.1}" cy="{:.1}" r="2.2" fill="#777"/>"##,
-                px(q[0]),
-                py(q[1])
-            );
-        }
+        draw_track(&mut out, &v, &t.points, p, protocol.observed);
     }
     // A 1 m scale bar in the bottom left corner.
     let (bx, by) = (left + 10.0, top + height - 10.0);
     let _ = write!(
         out,
         r##"<line x1="{bx:.1}" y1="{by:.1}" x2="{:.1}" y2="{by:.1}" stroke="#000" stroke-width="2"/><text x="{bx:.1}" y="{:.1}">1 m</text>"##,
-        bx + scale,
+        bx + v.scale,
         by - 5.0
     );
-    let mut ly = top + height + 24.0;
+    legend(&mut out, &v, &methods);
+    out.push_str("</svg>\n");
+    out
+}
+
+/// The picture's frame: the data's box with a margin, 720 pixels wide.
+struct View {
+    x0: f64,
+    y1: f64,
+    scale: f64,
+    left: f64,
+    top: f64,
+    width: f64,
+    height: f64,
+}
+
+impl View {
+    fn fit<'a>(points: impl Iterator<Item = &'a [f64; 2]>) -> View {
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for p in points {
+            x0 = x0.min(p[0]);
+            x1 = x1.max(p[0]);
+            y0 = y0.min(p[1]);
+            y1 = y1.max(p[1]);
+        }
+        if x0 > x1 {
+            (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
+        }
+        let margin = 0.5;
+        let (x0, x1, y0, y1) = (x0 - margin, x1 + margin, y0 - margin, y1 + margin);
+        let width = 720.0;
+        let scale = width / (x1 - x0);
+        View {
+            x0,
+            y1,
+            scale,
+            left: 10.0,
+            top: 40.0,
+            width,
+            height: (y1 - y0) * scale,
+        }
+    }
+
+    fn px(&self, x: f64) -> f64 {
+        self.left + (x - self.x0) * self.scale
+    }
+
+    fn py(&self, y: f64) -> f64 {
+        self.top + (self.y1 - y) * self.scale
+    }
+
+    /// SVG points of a polyline.
+    fn poly(&self, pts: &[[f64; 2]]) -> String {
+        pts.iter()
+            .map(|p| format!("{:.1},{:.1}", self.px(p[0]), self.py(p[1])))
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+}
+
+/// One pedestrian: the truth, every method's prediction, then the observed frames on top.
+fn draw_track(
+    out: &mut String,
+    v: &View,
+    points: &[[f64; 2]],
+    preds: &[Vec<[f64; 2]>],
+    observed: usize,
+) {
+    let (obs, truth) = points.split_at(observed);
+    let mut truth_line = vec![obs[obs.len() - 1]];
+    truth_line.extend_from_slice(truth);
+    let _ = write!(
+        out,
+        r##"<polyline points="{}" fill="none" stroke="#000" stroke-width="1.4"/>"##,
+        v.poly(&truth_line)
+    );
+    for (k, pred) in preds.iter().enumerate() {
+        let mut line = vec![obs[obs.len() - 1]];
+        line.extend_from_slice(pred);
+        let _ = write!(
+            out,
+            r##"<polyline points="{}" fill="none" stroke="{}" stroke-width="2"{}/>"##,
+            v.poly(&line),
+            ppide_viz::PALETTE[k],
+            DASHES[k]
+        );
+    }
+    let _ = write!(
+        out,
+        r##"<polyline points="{}" fill="none" stroke="#777" stroke-width="1.5"/>"##,
+        v.poly(obs)
+    );
+    for q in obs {
+        let _ = write!(
+            out,
+            r##"<circle cx="{:.1}" cy="{:.1}" r="2.2" fill="#777"/>"##,
+            v.px(q[0]),
+            v.py(q[1])
+        );
+    }
+}
+
+/// The legend below the picture: observed, truth, and each method.
+fn legend(out: &mut String, v: &View, methods: &[Method]) {
+    let left = v.left;
+    let mut ly = v.top + v.height + 24.0;
     let mut entry = |out: &mut String, colour: &str, dash: &str, name: &str| {
         let _ = write!(
             out,
@@ -909,11 +976,9 @@ pub fn picture(data: &[Benchmark]) -> String {
         );
         ly += 20.0;
     };
-    entry(&mut out, "#777", "", "observed (8 frames, 3.2 s)");
-    entry(&mut out, "#000", "", "truth (12 frames, 4.8 s)");
+    entry(out, "#777", "", "observed (8 frames, 3.2 s)");
+    entry(out, "#000", "", "truth (12 frames, 4.8 s)");
     for (k, m) in methods.iter().enumerate() {
-        entry(&mut out, ppide_viz::PALETTE[k], DASHES[k], &m.label());
+        entry(out, ppide_viz::PALETTE[k], DASHES[k], &m.label());
     }
-    out.push_str("</svg>\n");
-    out
 }
