@@ -26,23 +26,21 @@ pub fn ppide(args: &[&str], stdin: Option<&str>) -> Output {
     child.wait_with_output().unwrap()
 }
 
-/// A fresh directory for one test's files, removed when dropped.
-pub struct TempDir(std::path::PathBuf);
+/// A fresh directory for one test's files (`ppide-NAME-` and a unique suffix), removed when
+/// dropped.
+pub struct TempDir(tempfile::TempDir);
 
 impl TempDir {
     pub fn new(name: &str) -> TempDir {
-        let dir = std::env::temp_dir().join(format!("ppide-{name}-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
+        TempDir(
+            tempfile::Builder::new()
+                .prefix(&format!("ppide-{name}-"))
+                .tempdir()
+                .unwrap(),
+        )
     }
     pub fn at(&self, file: &str) -> String {
-        self.0.join(file).to_str().unwrap().to_string()
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
+        self.0.path().join(file).to_str().unwrap().to_string()
     }
 }
 
