@@ -1,4 +1,5 @@
-//! Repository chores, run as `cargo xtask <task>` (an alias in .cargo/config.toml).
+//! Repository chores, run as `cargo xtask <task>` (an alias in .cargo/config.toml); the
+//! arguments are parsed by clap (`cargo xtask --help`, `cargo xtask <task> --help`).
 //!
 //! - `cargo xtask tables [--quick | --check]`: regenerate docs/tables.md (the paper's tables
 //!   with our figures beside them; about ten minutes, for the BP rows of Table 3); `--quick`
@@ -25,21 +26,71 @@
 //!   fails on any crash, timeout or out-of-memory, naming the saved input
 //!   (docs/reliability.md).
 
+use clap::builder::PossibleValuesParser;
+use clap::{Args, Parser};
 use std::process::{Command, ExitCode};
 
-fn usage() -> ExitCode {
-    eprintln!(
-        "usage: cargo xtask tables [--quick|--check] | pedestrians [--quick|--check] | browser-test | proptest [--cases N] | static-stats [--sims N] [--seed S] | fuzz --seconds N [--target NAME]"
-    );
-    ExitCode::from(2)
+/// Repository chores for ppide.
+#[derive(Parser)]
+#[command(name = "cargo xtask", bin_name = "cargo xtask")]
+enum Task {
+    /// Regenerate docs/tables.md and its pictures (about ten minutes, for Table 3's BP rows).
+    Tables(Mode),
+    /// Regenerate docs/pedestrians.md and its pictures (a few minutes, for the BP rows).
+    Pedestrians(Mode),
+    /// Open the default replay in headless Chromium and check from the page that it plays.
+    BrowserTest,
+    /// The property tests of reach, the planners and the timed safety mode with many cases, in
+    /// release mode.
+    Proptest {
+        /// Cases per property (try 200 for the safety mode alone: each case is a whole run).
+        #[arg(long, default_value_t = 20000)]
+        cases: u32,
+    },
+    /// The paper's search against the exact optimum on random static scenes.
+    StaticStats {
+        /// Scenes per size.
+        #[arg(long, default_value_t = 500)]
+        sims: u64,
+        /// The first scene's seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+    },
+    /// Build the libFuzzer targets, replay their committed inputs, fuzz each for a while.
+    Fuzz {
+        /// Seconds of fuzzing per target.
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+        seconds: u64,
+        /// Fuzz only this target.
+        #[arg(long, value_parser = PossibleValuesParser::new(xtask::fuzz::TARGETS))]
+        target: Option<String>,
+    },
+}
+
+/// How much of a generated document to redo.
+#[derive(Args)]
+#[group(multiple = false)]
+struct Mode {
+    /// Regenerate only the fast sections and keep the slow one from the file.
+    #[arg(long)]
+    quick: bool,
+    /// Write nothing; fail when the fast sections or the pictures are stale.
+    #[arg(long)]
+    check: bool,
+}
+
+impl Mode {
+    /// (check, quick): a check regenerates only what is quick.
+    fn flags(&self) -> (bool, bool) {
+        (self.check, self.quick || self.check)
+    }
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.first().map(String::as_str) {
-        Some("tables") => tables(&args[1..]),
-        Some("pedestrians") => pedestrians(&args[1..]),
-        Some("browser-test") => match xtask::browser::run() {
+    match Task::parse() {
+        Task::Tables(mode) => tables(mode.flags()),
+        Task::Pedestrians(mode) => pedestrians(mode.flags()),
+        Task::BrowserTest => match xtask::browser::run() {
             Ok(msg) => {
                 eprintln!("xtask: browser test passed: {msg}");
                 ExitCode::SUCCESS
@@ -49,22 +100,13 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Some("proptest") => proptest(&args[1..]),
-        Some("static-stats") => static_stats(&args[1..]),
-        Some("fuzz") => fuzz(&args[1..]),
-        _ => usage(),
+        Task::Proptest { cases } => proptest(cases),
+        Task::StaticStats { sims, seed } => static_stats(sims, seed),
+        Task::Fuzz { seconds, target } => fuzz(seconds, target.as_deref()),
     }
 }
 
-fn proptest(args: &[String]) -> ExitCode {
-    let mut cases = String::from("20000");
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match (a.as_str(), it.next()) {
-            ("--cases", Some(n)) if n.parse::<u32>().is_ok() => cases = n.clone(),
-            _ => return usage(),
-        }
-    }
+fn proptest(cases: u32) -> ExitCode {
     eprintln!("xtask: property tests with PROPTEST_CASES={cases}");
     let status = Command::new(env!("CARGO"))
         .args([
@@ -81,7 +123,7 @@ fn proptest(args: &[String]) -> ExitCode {
             "--test",
             "safety",
         ])
-        .env("PROPTEST_CASES", &cases)
+        .env("PROPTEST_CASES", cases.to_string())
         .status();
     match status {
         Ok(s) if s.success() => ExitCode::SUCCESS,
@@ -93,22 +135,8 @@ fn proptest(args: &[String]) -> ExitCode {
     }
 }
 
-fn fuzz(args: &[String]) -> ExitCode {
+fn fuzz(seconds: u64, only: Option<&str>) -> ExitCode {
     use xtask::fuzz::{TARGETS, build, run_target};
-    let (mut seconds, mut only) = (None, None);
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match (a.as_str(), it.next()) {
-            ("--seconds", Some(n)) if n.parse::<u64>().is_ok_and(|n| n > 0) => {
-                seconds = n.parse::<u64>().ok();
-            }
-            ("--target", Some(t)) if TARGETS.contains(&t.as_str()) => only = Some(t.clone()),
-            _ => return usage(),
-        }
-    }
-    let Some(seconds) = seconds else {
-        return usage();
-    };
     let root = xtask::workspace_root();
     let bin = match build(&root) {
         Ok(bin) => bin,
@@ -118,10 +146,7 @@ fn fuzz(args: &[String]) -> ExitCode {
         }
     };
     let mut failed = false;
-    for target in TARGETS
-        .iter()
-        .filter(|t| only.as_deref().is_none_or(|o| o == **t))
-    {
+    for target in TARGETS.iter().filter(|t| only.is_none_or(|o| o == **t)) {
         eprintln!("xtask: fuzzing {target} for {seconds} s");
         let outcome = match run_target(&root, &bin, target, seconds) {
             Ok(o) => o,
@@ -158,18 +183,9 @@ fn fuzz(args: &[String]) -> ExitCode {
     }
 }
 
-fn static_stats(args: &[String]) -> ExitCode {
+fn static_stats(sims: u64, seed: u64) -> ExitCode {
     use ppide_scene::{GenParams, generate};
     use ppide_search::{PaperSearch, Planner, Visgraph};
-    let (mut sims, mut seed) = (500u64, 1u64);
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match (a.as_str(), it.next().and_then(|n| n.parse::<u64>().ok())) {
-            ("--sims", Some(n)) => sims = n,
-            ("--seed", Some(n)) => seed = n,
-            _ => return usage(),
-        }
-    }
     println!("| scene | planner | mean R | worst R / R* | runs repaired | fallbacks |");
     println!("|---|---|---|---|---|---|");
     for (n, v) in [(10, 50), (50, 250)] {
@@ -220,13 +236,7 @@ fn static_stats(args: &[String]) -> ExitCode {
     ExitCode::SUCCESS
 }
 
-fn tables(args: &[String]) -> ExitCode {
-    let (check, quick) = match args {
-        [] => (false, false),
-        [flag] if flag == "--check" => (true, true),
-        [flag] if flag == "--quick" => (false, true),
-        _ => return usage(),
-    };
+fn tables((check, quick): (bool, bool)) -> ExitCode {
     let root = xtask::workspace_root();
     let path = root.join(xtask::TABLES_PATH);
     let current = std::fs::read_to_string(&path).unwrap_or_default();
@@ -281,14 +291,8 @@ fn tables(args: &[String]) -> ExitCode {
     ExitCode::SUCCESS
 }
 
-fn pedestrians(args: &[String]) -> ExitCode {
+fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
     use xtask::pedestrians as ped;
-    let (check, quick) = match args {
-        [] => (false, false),
-        [flag] if flag == "--check" => (true, true),
-        [flag] if flag == "--quick" => (false, true),
-        _ => return usage(),
-    };
     let root = xtask::workspace_root();
     let data = match ped::load() {
         Ok(d) => d,
