@@ -2,7 +2,7 @@
 
 use crate::Failure;
 use clap::{Args, ValueEnum};
-use ppide_geometry::{DVec2, World};
+use ppide_geometry::{DVec2, World, ratio};
 use ppide_scene::{GenParams, Problem, Scenario, generate};
 use ppide_search::{PaperSearch, Plan, PlanError, Planner, Visgraph};
 use serde::Serialize;
@@ -141,7 +141,7 @@ pub fn generate_cmd(args: &GenArgs) -> Result<(), Failure> {
 /// The JSON object `ppide plan` prints.
 #[derive(Serialize)]
 struct PlanOutput {
-    planner: &'static str,
+    planner: String,
     smooth: bool,
     length: f64,
     straight: f64,
@@ -175,15 +175,6 @@ fn run(p: &dyn Planner, world: &World, problem: &Problem) -> Result<(Plan, f64),
     }
 }
 
-fn ratio(length: f64, start: DVec2, goal: DVec2) -> f64 {
-    let straight = start.distance(goal);
-    if straight > 0.0 {
-        length / straight
-    } else {
-        1.0
-    }
-}
-
 pub fn plan(args: &PlanArgs) -> Result<(), Failure> {
     let (_, problem) = load(&args.file)?;
     // A disc robot plans for its centre among the obstacles grown by its radius.
@@ -196,21 +187,7 @@ pub fn plan(args: &PlanArgs) -> Result<(), Failure> {
         let smooth = args.smooth && name == PlannerName::Paper;
         let p = planner(name, smooth);
         let (plan, micros) = run(p.as_ref(), &cspace, &problem)?;
-        let length = plan.length();
-        let out = PlanOutput {
-            planner: match name {
-                PlannerName::Paper => "paper",
-                PlannerName::Visgraph => "visgraph",
-            },
-            smooth,
-            length,
-            straight: problem.start.distance(problem.goal),
-            ratio: ratio(length, problem.start, problem.goal),
-            path: plan.path.iter().map(|v| [v.x, v.y]).collect(),
-            repairs: plan.repairs,
-            fallback: plan.fallback,
-            micros,
-        };
+        let out = output(name, smooth, &plan, problem.start, problem.goal, micros);
         out!("{}", serde_json::to_string(&out).unwrap_or_default());
         drawn.push(ppide_viz::PlannedPath {
             name: p.name().to_string(),
@@ -279,10 +256,11 @@ fn output(
 ) -> PlanOutput {
     let length = plan.length();
     PlanOutput {
-        planner: match name {
-            PlannerName::Paper => "paper",
-            PlannerName::Visgraph => "visgraph",
-        },
+        // The name the option takes (clap's, from the variant), so that input and output agree.
+        planner: name
+            .to_possible_value()
+            .map(|v| v.get_name().to_string())
+            .unwrap_or_default(),
         smooth,
         length,
         straight: start.distance(goal),
@@ -338,6 +316,39 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
         problem.start.distance(problem.goal)
     );
     out!("");
+    let drawn = compare_planners(&problem)?;
+    out!("");
+    out!("R = length / |pq| (the paper's R); visgraph is the exact optimum.");
+    std::fs::create_dir_all(out).map_err(|e| Failure {
+        code: 3,
+        message: format!("{}: {e}", out.display()),
+    })?;
+    let at = |name: &str| out.join(name).to_string_lossy().into_owned();
+    let plan_svg = at("ppide-default-plan.svg");
+    let svg = ppide_viz::plan_svg(
+        "default scenario: every planner",
+        &problem.world,
+        problem.start,
+        problem.goal,
+        &drawn,
+    );
+    write_file(&plan_svg, &svg)?;
+    let (strip, replay) = (
+        at("ppide-default-strip.svg"),
+        at("ppide-default-replay.html"),
+    );
+    default_dynamic(&strip, &replay)?;
+    out!("wrote {plan_svg}");
+    out!("wrote {strip}");
+    out!("wrote {replay} (open it in a browser)");
+    out!(
+        "Plan your own: ppide gen --obstacles 10 --vertices 50 --seed 1 > s.json && ppide plan s.json"
+    );
+    Ok(())
+}
+
+/// The comparison table of every static planner on `problem`; the paths, for the picture.
+fn compare_planners(problem: &Problem) -> Result<Vec<ppide_viz::PlannedPath>, Failure> {
     out!(
         "{:<14} {:>10} {:>7} {:>5} {:>8} {:>9} {:>10}",
         "planner",
@@ -355,7 +366,7 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
     ];
     let mut drawn = Vec::new();
     for p in &planners {
-        let (plan, micros) = run(p.as_ref(), &problem.world, &problem)?;
+        let (plan, micros) = run(p.as_ref(), &problem.world, problem)?;
         drawn.push(ppide_viz::PlannedPath {
             name: p.name().to_string(),
             path: plan.path.clone(),
@@ -371,22 +382,12 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
             micros
         );
     }
-    out!("");
-    out!("R = length / |pq| (the paper's R); visgraph is the exact optimum.");
-    std::fs::create_dir_all(out).map_err(|e| Failure {
-        code: 3,
-        message: format!("{}: {e}", out.display()),
-    })?;
-    let at = |name: &str| out.join(name).to_string_lossy().into_owned();
-    let plan_svg = at("ppide-default-plan.svg");
-    let svg = ppide_viz::plan_svg(
-        "default scenario: every planner",
-        &problem.world,
-        problem.start,
-        problem.goal,
-        &drawn,
-    );
-    write_file(&plan_svg, &svg)?;
+    Ok(drawn)
+}
+
+/// The default dynamic scenario run by PPIDE with BP: its strip and replay written, and one
+/// line about the run.
+fn default_dynamic(strip: &str, replay: &str) -> Result<(), Failure> {
     let dynamic = Scenario::from_json(DEFAULT_DYNAMIC)
         .and_then(|s| s.validate_dynamic())
         .map_err(|e| Failure::input(e.to_string()))?;
@@ -396,15 +397,13 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
     ));
     let (report, trace) = ppide_planner::run(&dynamic, &cfg, true);
     let trace = trace.ok_or_else(|| Failure::input("no trace"))?;
-    let replay = at("ppide-default-replay.html");
-    let strip = at("ppide-default-strip.svg");
     write_file(
-        &replay,
+        replay,
         &ppide_viz::replay_html("default dynamic scenario", &trace)
             .map_err(|e| Failure::input(e.to_string()))?,
     )?;
     write_file(
-        &strip,
+        strip,
         &ppide_viz::strip_svg("default dynamic scenario", &trace)
             .map_err(|e| Failure::input(e.to_string()))?,
     )?;
@@ -417,12 +416,6 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
         report.ratio,
         report.collisions,
         report.min_clearance.unwrap_or(f64::INFINITY)
-    );
-    out!("wrote {plan_svg}");
-    out!("wrote {strip}");
-    out!("wrote {replay} (open it in a browser)");
-    out!(
-        "Plan your own: ppide gen --obstacles 10 --vertices 50 --seed 1 > s.json && ppide plan s.json"
     );
     Ok(())
 }

@@ -1,4 +1,4 @@
-//! The PPIDE round (and grid A* in the same loop): sense, predict, build the world, plan,
+//! The PPIDE round (with any static planner): sense, predict, build the world, plan,
 //! choose the motion. Each stage is a function of its own; [`RoundPlanner::decide`] runs them
 //! in order.
 
@@ -10,10 +10,11 @@ use crate::sense::Sensor;
 use crate::timed::{TimedPath, advance};
 use crate::uncertainty::PredictionErrors;
 use crate::{Controller, Decision, RoundRecord, SimConfig};
+use ppide_geometry::path_length;
 use ppide_geometry::{DVec2, World};
 use ppide_motion::{MovingObstacle, Pose, Trajectory};
 use ppide_scene::DynamicProblem;
-use ppide_search::{Plan, path_length};
+use ppide_search::Plan;
 use ppide_trace::Safety;
 use std::time::Instant;
 

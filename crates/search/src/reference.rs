@@ -1,34 +1,17 @@
 //! The exact optimum as it was before the performance work of issue #12: the visibility graph
 //! over free wedges, every candidate edge of every expanded node tested. Kept, unchanged, so
-//! the tests can check that the faster [`crate::visgraph`] finds paths of the same length; not
+//! the tests can check that the faster [`crate::Visgraph`] finds paths of the same length; not
 //! part of the API.
 
-use ppide_geometry::{DVec2, Dir, Junction, World, dis};
-use std::cmp::Ordering;
+use crate::OpenEntry;
+use ppide_geometry::{DVec2, Junction, Sides, Wedge, World, dis};
 use std::collections::BinaryHeap;
 
 struct Node {
     pos: DVec2,
     junction: usize,
     /// The node's wedge; `None` for start and goal, which may leave in any free direction.
-    arc: Option<usize>,
-}
-
-#[derive(PartialEq)]
-struct Open {
-    f: f64,
-    node: usize,
-}
-impl Eq for Open {}
-impl Ord for Open {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.f.total_cmp(&self.f).then_with(|| o.node.cmp(&self.node))
-    }
-}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
+    arc: Option<Wedge>,
 }
 
 /// The graph's nodes for a world: every (vertex, wide free wedge), deduplicated by position.
@@ -56,7 +39,7 @@ fn nodes(world: &World, start: DVec2, goal: DVec2) -> (Vec<Node>, Vec<Junction>)
     points.dedup();
     for x in points {
         let j = world.junction(x);
-        let arcs: Vec<usize> = j.wide_free_arcs().collect();
+        let arcs: Vec<Wedge> = j.wedges().collect();
         if arcs.is_empty() {
             continue;
         }
@@ -75,19 +58,18 @@ fn nodes(world: &World, start: DVec2, goal: DVec2) -> (Vec<Node>, Vec<Junction>)
 fn leaves(n: &Node, junctions: &[Junction], other: DVec2) -> bool {
     let j = &junctions[n.junction];
     match n.arc {
-        None => j.is_open() || j.admits(Dir::Toward(other)),
-        Some(a) => j.arc_admits(a, Dir::Toward(other)) && j.arc_admits(a, Dir::Away(other)),
+        None => j.is_open() || j.admits(other),
+        Some(a) => j.tangent(a, other),
     }
 }
 
 /// The sides a leg may be pushed off to at node `n`, leaving toward (or arriving from) `other`.
-fn sides(n: &Node, junctions: &[Junction], other: DVec2, leaving: bool) -> u8 {
+fn sides(n: &Node, junctions: &[Junction], other: DVec2, leaving: bool) -> Sides {
     let j = &junctions[n.junction];
-    let d = Dir::Toward(other);
     match n.arc {
-        Some(a) => j.arc_sides(a, d, leaving),
-        None if leaving => j.sides(None, Some(d)),
-        None => j.sides(Some(d), None),
+        Some(a) => j.wedge_sides(a, other, leaving),
+        None if leaving => j.sides(None, Some(other)),
+        None => j.sides(Some(other), None),
     }
 }
 
@@ -107,11 +89,12 @@ pub fn shortest_path(world: &World, start: DVec2, goal: DVec2) -> Option<Vec<DVe
     let mut closed = vec![false; n];
     let mut open = BinaryHeap::new();
     g[0] = 0.0;
-    open.push(Open {
+    open.push(OpenEntry {
         f: dis(start, goal),
         node: 0,
+        extra: (),
     });
-    while let Some(Open { node: u, .. }) = open.pop() {
+    while let Some(OpenEntry { node: u, .. }) = open.pop() {
         if closed[u] {
             continue;
         }
@@ -150,9 +133,10 @@ pub fn shortest_path(world: &World, start: DVec2, goal: DVec2) -> Option<Vec<DVe
             }
             g[v] = cand;
             parent[v] = u;
-            open.push(Open {
+            open.push(OpenEntry {
                 f: cand + dis(pv, goal),
                 node: v,
+                extra: (),
             });
         }
     }

@@ -31,9 +31,10 @@
 //! bound (with a relative margin of 1e-9 against rounding of the summed lengths); decisions on
 //! blocking stay with the exact predicates.
 
-use crate::{Plan, PlanError, Planner, check_endpoints, verified};
-use ppide_geometry::{DVec2, Dir, Junction, Obstacle, SegmentsMeet, World, dis, segments_meet};
-use std::cmp::Ordering;
+use crate::{OpenEntry, Plan, PlanError, Planner, check_endpoints, verified};
+use ppide_geometry::{
+    DVec2, Junction, Obstacle, SegmentsMeet, Sides, Wedge, World, dis, segments_meet,
+};
 use std::collections::BinaryHeap;
 
 /// The exact shortest-path planner (the reference optimum).
@@ -90,7 +91,7 @@ struct Node {
     pos: DVec2,
     junction: usize,
     /// The node's wedge; `None` for start and goal, which may leave in any free direction.
-    arc: Option<usize>,
+    arc: Option<Wedge>,
     /// Edges of the node's own polygon next to its neighbours (see the module docs).
     guards: [Option<(DVec2, DVec2)>; 2],
 }
@@ -144,7 +145,7 @@ impl<'w> Prepared<'w> {
         let mut junctions = Vec::new();
         for (x, i, k) in points {
             let j = world.junction(x);
-            let arcs: Vec<usize> = j.wide_free_arcs().collect();
+            let arcs: Vec<Wedge> = j.wedges().collect();
             if arcs.is_empty() {
                 continue;
             }
@@ -242,23 +243,6 @@ enum Round {
     Exhausted,
 }
 
-#[derive(PartialEq)]
-struct Open {
-    f: f64,
-    node: usize,
-}
-impl Eq for Open {}
-impl Ord for Open {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.f.total_cmp(&self.f).then_with(|| o.node.cmp(&self.node))
-    }
-}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-
 /// One query: the prepared nodes plus start (id 0) and goal (id 1).
 struct Query<'a> {
     prep: &'a Prepared<'a>,
@@ -271,7 +255,7 @@ struct State {
     g: Vec<f64>,
     parent: Vec<usize>,
     closed: Vec<bool>,
-    open: BinaryHeap<Open>,
+    open: BinaryHeap<OpenEntry>,
     cut: bool,
     /// Candidate buffer, reused between expansions.
     ids: Vec<u32>,
@@ -298,20 +282,19 @@ impl Query<'_> {
     fn leaves(&self, id: usize, other: DVec2) -> bool {
         let j = self.junction(id);
         match self.node(id).arc {
-            None => j.is_open() || j.admits(Dir::Toward(other)),
-            Some(a) => j.arc_admits(a, Dir::Toward(other)) && j.arc_admits(a, Dir::Away(other)),
+            None => j.is_open() || j.admits(other),
+            Some(a) => j.tangent(a, other),
         }
     }
 
     /// The sides a leg may be pushed off to at node `id`, leaving toward (or arriving from)
     /// `other`.
-    fn sides(&self, id: usize, other: DVec2, leaving: bool) -> u8 {
+    fn sides(&self, id: usize, other: DVec2, leaving: bool) -> Sides {
         let j = self.junction(id);
-        let d = Dir::Toward(other);
         match self.node(id).arc {
-            Some(a) => j.arc_sides(a, d, leaving),
-            None if leaving => j.sides(None, Some(d)),
-            None => j.sides(Some(d), None),
+            Some(a) => j.wedge_sides(a, other, leaving),
+            None if leaving => j.sides(None, Some(other)),
+            None => j.sides(Some(other), None),
         }
     }
 
@@ -343,11 +326,12 @@ impl Query<'_> {
             ids: Vec::new(),
         };
         s.g[0] = 0.0;
-        s.open.push(Open {
+        s.open.push(OpenEntry {
             f: dis(start, goal),
             node: 0,
+            extra: (),
         });
-        while let Some(Open { node: u, .. }) = s.open.pop() {
+        while let Some(OpenEntry { node: u, .. }) = s.open.pop() {
             if s.closed[u] {
                 continue;
             }
@@ -395,7 +379,11 @@ impl Query<'_> {
         }
         s.g[v] = cand;
         s.parent[v] = u;
-        s.open.push(Open { f, node: v });
+        s.open.push(OpenEntry {
+            f,
+            node: v,
+            extra: (),
+        });
     }
 
     fn path(&self, parent: &[usize]) -> Vec<DVec2> {
