@@ -3,9 +3,10 @@
 //! the people not reacting to the robot ("invisible robot"), for docs/pedestrians.md.
 
 use ppide_pedestrians::{BENCHMARKS, ImportOptions, import, parse};
-use ppide_planner::{Forecast, SimConfig, run};
+use ppide_planner::{RunReport, SimConfig, run};
 use ppide_predict::PredictorKind;
 use ppide_scene::DynamicProblem;
+use ppide_spacetime::reference_run;
 use rayon::prelude::*;
 use std::fmt::Write;
 
@@ -67,6 +68,19 @@ impl Row {
             .par_iter()
             .map(|(_, p)| run(p, cfg, false).0)
             .collect();
+        Row::of(&reports)
+    }
+
+    /// The space-time reference's crossings (docs/reference.md), summed up.
+    fn reference(problems: &[(usize, DynamicProblem)]) -> Row {
+        let reports: Vec<_> = problems
+            .par_iter()
+            .map(|(_, p)| reference_run(p, 0.0).report)
+            .collect();
+        Row::of(&reports)
+    }
+
+    fn of(reports: &[RunReport]) -> Row {
         let mut row = Row {
             runs: reports.len(),
             success: 0,
@@ -74,7 +88,7 @@ impl Row {
             times: Vec::new(),
             min_clearance: f64::INFINITY,
         };
-        for r in &reports {
+        for r in reports {
             row.success += usize::from(r.reached && r.collisions == 0);
             row.collided += usize::from(r.collisions > 0);
             if r.reached {
@@ -87,18 +101,12 @@ impl Row {
         row
     }
 
-    /// The table row of benchmark `name` with predictions from `forecast`.
-    fn markdown(&self, name: &str, forecast: &Forecast) -> String {
+    /// The table row of benchmark `name` for `planner` with predictions from `predictor`.
+    fn markdown(&self, name: &str, planner: &str, predictor: &str) -> String {
         let mean = self.times.iter().sum::<f64>() / self.times.len().max(1) as f64;
         format!(
-            "| {name} | {} | {} | {}/{} | {} | {:.1} | {:.3} |",
-            forecast.name(),
-            self.runs,
-            self.success,
-            self.runs,
-            self.collided,
-            mean,
-            self.min_clearance
+            "| {name} | {planner} | {predictor} | {} | {}/{} | {} | {:.1} | {:.3} |",
+            self.runs, self.success, self.runs, self.collided, mean, self.min_clearance
         )
     }
 }
@@ -116,12 +124,21 @@ pub fn markdown(progress: &dyn Fn(&str)) -> (String, Option<String>) {
          the middle of its right side (moved along the side to a free spot when a person stands there at \
          t = 0), PPIDE in timed mode with the default margin. The people do not react to the robot, as in \
          CrowdNav's \"invisible robot\" setting. Success: the goal reached within the {CROSSING_SECONDS} s with no \
-         collision.\n"
+         collision. The spacetime rows are the space-time reference (docs/reference.md, margin 0): it knows \
+         the recorded future, so its time to goal is what the best collision-free crossing takes, and where \
+         it fails no crossing was possible on its lattice.\n"
     );
-    out.push_str("| benchmark | predictor | crossings | success | with a collision | mean time to goal / s | min clearance / m |\n|---|---|---|---|---|---|---|\n");
+    out.push_str("| benchmark | planner | predictor | crossings | success | with a collision | mean time to goal / s | min clearance / m |\n|---|---|---|---|---|---|---|---|\n");
     let mut replay = None;
     for &(name, files) in &BENCHMARKS {
         let problems = crossings(files);
+        let clock = std::time::Instant::now();
+        let reference = Row::reference(&problems);
+        let _ = writeln!(out, "{}", reference.markdown(name, "spacetime", "oracle"));
+        progress(&format!(
+            "crowds {name} spacetime reference: {:.1} s",
+            clock.elapsed().as_secs_f64()
+        ));
         for kind in FORECASTS {
             let clock = std::time::Instant::now();
             let forecast = crate::table3::forecast(kind);
@@ -129,7 +146,7 @@ pub fn markdown(progress: &dyn Fn(&str)) -> (String, Option<String>) {
             let _ = writeln!(
                 out,
                 "{}",
-                Row::run(&problems, &cfg).markdown(name, &forecast)
+                Row::run(&problems, &cfg).markdown(name, "ppide", forecast.name())
             );
             progress(&format!(
                 "crowds {name} {}: {:.1} s",

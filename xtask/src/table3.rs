@@ -5,6 +5,7 @@ use ppide_astar::GridAstar;
 use ppide_planner::bench::{SETUP, Setup, Summary, batch, summarize};
 use ppide_planner::{Forecast, Safety, SimConfig};
 use ppide_predict::{PredictorKind, Settings};
+use ppide_spacetime::{Comparison, SeededReference, compare, reference_batch};
 use std::fmt::Write;
 use std::sync::Arc;
 
@@ -93,10 +94,11 @@ fn pct(x: f64) -> String {
     format!("{:.1}%", 100.0 * x)
 }
 
-/// The deterministic columns of a summary (no compute times), as a markdown row.
-fn outcome_row(s: &Summary) -> String {
+/// The deterministic columns of a summary (no compute times), as a markdown row, with the
+/// planner's runs measured against the space-time reference's on the same scenes.
+fn outcome_row(s: &Summary, vs: &Comparison) -> String {
     format!(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3} | {} | {:.4} | {:.4} | {:.1} |",
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3} | {} | {:.4} | {:.4} | {:.1} | {:.4} | {} |",
         s.planner,
         s.predictor,
         s.safety,
@@ -110,26 +112,66 @@ fn outcome_row(s: &Summary) -> String {
         s.unsafe_rounds,
         s.mean_ratio,
         s.mean_optimum_ratio,
-        s.mean_travel_time
+        s.mean_travel_time,
+        vs.mean_time_ratio,
+        vs.collisions_avoidable
     )
 }
 
-const OUTCOME_HEADER: &str = "| planner | predictor | safety | radius / m | margin / m | noise / m | reached | runs without collision | collisions | min clearance / m | unsafe rounds | mean R | mean R* | mean travel time / s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+const OUTCOME_HEADER: &str = "| planner | predictor | safety | radius / m | margin / m | noise / m | reached | runs without collision | collisions | min clearance / m | unsafe rounds | mean R | mean R* | mean travel time / s | travel time / reference's, mean | collisions the reference avoided |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
-/// Runs every row for both planners at one size; `(summary, R of each arrived run)` in order.
-fn rows(
+/// One row's result: its summary, the R of each arrived run, and the comparison with the
+/// reference.
+struct Outcome {
+    summary: Summary,
+    ratios: Vec<f64>,
+    vs: Comparison,
+}
+
+/// The space-time reference on the same scenes, once per robot radius: its own row first.
+fn reference_outcome(
     sims: u64,
-    n: usize,
-    v: usize,
-    rows: &[Row],
+    (n, v): (usize, usize),
+    setup: Setup,
     progress: &dyn Fn(&str),
-) -> Vec<(Summary, Vec<f64>)> {
+) -> Option<(Outcome, Vec<SeededReference>)> {
+    let clock = std::time::Instant::now();
+    let settings = ppide_spacetime::Settings::default();
+    let references = reference_batch(sims, 1, (n, v), setup, &settings, &|| {}).ok()?;
+    progress(&format!(
+        "table 3, {n} obstacles, spacetime reference radius {}: {:.1} s",
+        setup.radius,
+        clock.elapsed().as_secs_f64()
+    ));
+    let runs: Vec<_> = references.iter().map(SeededReference::batch_run).collect();
+    let outcome = Outcome {
+        summary: summarize(&runs),
+        ratios: Vec::new(),
+        vs: compare(&runs, &references),
+    };
+    Some((outcome, references))
+}
+
+/// Runs every row for both planners at one size, each radius's reference row before its first
+/// row; in order.
+fn rows(sims: u64, n: usize, v: usize, rows: &[Row], progress: &dyn Fn(&str)) -> Vec<Outcome> {
     let mut out = Vec::new();
+    let mut references: Vec<(f64, Vec<SeededReference>)> = Vec::new();
     for row in rows {
         let setup = Setup {
             radius: row.radius,
             ..SETUP
         };
+        if !references.iter().any(|(r, _)| *r == row.radius) {
+            if let Some((outcome, refs)) = reference_outcome(sims, (n, v), setup, progress) {
+                out.push(outcome);
+                references.push((row.radius, refs));
+            }
+        }
+        let yardstick = references
+            .iter()
+            .find(|(r, _)| *r == row.radius)
+            .map_or(&[][..], |(_, refs)| refs.as_slice());
         let configs = [config(Which::Ppide, row), config(Which::Astar, row)];
         let clock = std::time::Instant::now();
         let Ok(results) = batch(sims, 1, n, v, setup, &configs, &|| {}) else {
@@ -149,7 +191,11 @@ fn rows(
                 .filter(|r| r.report.reached)
                 .map(|r| r.report.ratio)
                 .collect();
-            out.push((summarize(runs), ratios));
+            out.push(Outcome {
+                summary: summarize(runs),
+                ratios,
+                vs: compare(runs, yardstick),
+            });
         }
     }
     out
@@ -180,7 +226,7 @@ pub fn smoke_markdown() -> String {
         "## Table 3 (smoke version, {SMOKE_SIMS} runs a row)\n\nA small version of Table 3 below, regenerated \
          by the check that `cargo test` runs, so that a change in the dynamic loop shows up as a \
          stale table. Outcome columns only (compute times differ between runs). 10 obstacles / 50 \
-         vertices, AR predictor.\n"
+         vertices, AR predictor; the spacetime rows are the space-time reference, one per radius.\n"
     );
     out.push_str(OUTCOME_HEADER);
     let smoke = [
@@ -188,8 +234,8 @@ pub fn smoke_markdown() -> String {
         Row::timed(Some(PredictorKind::Ar), 0.0, 0.0),
         Row::timed(Some(PredictorKind::Ar), 0.5, 0.0),
     ];
-    for (s, _) in rows(SMOKE_SIMS, 10, 50, &smoke, &|_| {}) {
-        let _ = writeln!(out, "{}", outcome_row(&s));
+    for o in rows(SMOKE_SIMS, 10, 50, &smoke, &|_| {}) {
+        let _ = writeln!(out, "{}", outcome_row(&o.summary, &o.vs));
     }
     out
 }
@@ -226,7 +272,13 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> (String, crate::Files) {
          the t = 0 snapshot of the same runs. The paper's own modes (snapshot: plan against the predicted \
          poses; swept: against the regions swept over two rounds) follow the plan at v0 with a point robot; \
          timed is our safety layer (docs/dynamic.md), with the default margin of 0.1 m. Min clearance is the \
-         smallest over all runs of a row: negative means some run penetrated an obstacle.\n"
+         smallest over all runs of a row: negative means some run penetrated an obstacle. The \
+         spacetime rows are the space-time reference (docs/reference.md): a planner that knows every \
+         obstacle's true motion and finds the earliest collision-free arrival, one row per robot radius, \
+         on the same scenes. The last two columns measure every row against it, scene by scene: the mean \
+         of the row's travel time over the reference's (runs where both arrived), and the row's \
+         collisions in scenes where the reference found a collision-free trajectory (collisions that \
+         could have been avoided).\n"
     );
     let mut timing = String::from(
         "| obstacles | planner | predictor | safety | radius | noise | mean plan compute / run, ms | median plan per round, µs | median plan + safety check per round, µs | mean predict compute / run, ms |\n|---|---|---|---|---|---|---|---|---|---|\n",
@@ -241,12 +293,13 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> (String, crate::Files) {
         let mut all: Vec<Row> = ROWS_PAPER.to_vec();
         all.extend(ROWS_TIMED);
         let results = rows(FULL_SIMS, n, v, &all, progress);
-        for (s, _) in &results {
-            let _ = writeln!(out, "{}", outcome_row(s));
-            let _ = writeln!(timing, "{}", timing_row(n, s));
+        for o in &results {
+            let _ = writeln!(out, "{}", outcome_row(&o.summary, &o.vs));
+            let _ = writeln!(timing, "{}", timing_row(n, &o.summary));
         }
         let ratios: Vec<(String, Vec<f64>)> = results
             .iter()
+            .map(|o| (&o.summary, &o.ratios))
             .filter(|(s, _)| {
                 s.radius == 0.0 && s.sensor_noise == 0.0 && s.predictor != Forecast::Oracle.name()
             })
