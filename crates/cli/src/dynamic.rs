@@ -371,14 +371,7 @@ pub const MAX_BENCH_RADIUS: f64 = 3.0;
 pub const MAX_SIMS: u64 = 10_000;
 
 pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
-    if !(1..=MAX_SIMS).contains(&args.sims) {
-        return Err(Failure::input(format!(
-            "sims: must be from 1 to {MAX_SIMS} (split bigger batches by --seed)"
-        )));
-    }
-    if args.seed.checked_add(args.sims).is_none() {
-        return Err(Failure::input("seed: seed + sims overflows a 64-bit seed"));
-    }
+    let setup = bench_setup(args)?;
     let planners = if args.planner.is_empty() {
         vec![DynPlanner::Ppide, DynPlanner::Astar]
     } else {
@@ -390,31 +383,12 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
         .map(|p| args.common.config(*p, [SETUP.size; 2]))
         .collect::<Result<Vec<_>, _>>()?;
     let references = References::new(args, &planners)?;
-    let bar = std::io::stderr().is_terminal().then(|| {
-        let b = indicatif::ProgressBar::new(args.sims * (configs.len() + references.jobs()) as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b
-    });
+    let bar = progress_bar(args.sims * (configs.len() + references.jobs()) as u64);
     let tick = || {
         if let Some(b) = &bar {
             b.inc(1);
         }
     };
-    let setup = Setup {
-        max_obstacle_speed: args.max_obstacle_speed,
-        radius: metres("radius", args.radius)?,
-        ..SETUP
-    };
-    if setup.radius > MAX_BENCH_RADIUS {
-        return Err(Failure::input(format!(
-            "radius: at most {MAX_BENCH_RADIUS} m (the room kept free around the start and goal)"
-        )));
-    }
     let round_results = batch(
         args.sims,
         args.seed,
@@ -446,6 +420,52 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
         }
         return Ok(());
     }
+    print_summaries(args, &results)?;
+    if let Some(refs) = &yardstick {
+        print_yardstick(&results, refs)?;
+    }
+    Ok(())
+}
+
+/// The batch's scene settings, with the bench's own bounds checked (sims, seed range, radius).
+fn bench_setup(args: &BenchArgs) -> Result<Setup, Failure> {
+    if !(1..=MAX_SIMS).contains(&args.sims) {
+        return Err(Failure::input(format!(
+            "sims: must be from 1 to {MAX_SIMS} (split bigger batches by --seed)"
+        )));
+    }
+    if args.seed.checked_add(args.sims).is_none() {
+        return Err(Failure::input("seed: seed + sims overflows a 64-bit seed"));
+    }
+    let setup = Setup {
+        max_obstacle_speed: args.max_obstacle_speed,
+        radius: metres("radius", args.radius)?,
+        ..SETUP
+    };
+    if setup.radius > MAX_BENCH_RADIUS {
+        return Err(Failure::input(format!(
+            "radius: at most {MAX_BENCH_RADIUS} m (the room kept free around the start and goal)"
+        )));
+    }
+    Ok(setup)
+}
+
+/// A progress bar on stderr for `len` runs, only when stderr is a terminal.
+fn progress_bar(len: u64) -> Option<indicatif::ProgressBar> {
+    std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(len);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    })
+}
+
+/// The bench's human-readable table: a heading and one summary line per planner.
+fn print_summaries(args: &BenchArgs, results: &[Vec<BatchRun>]) -> Result<(), Failure> {
     out!(
         "{} runs each, {} obstacles / {} vertices, obstacles up to {} m/s, seeds {}..{}",
         args.sims,
@@ -471,7 +491,7 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
         "plan us",
         "round us"
     );
-    for runs in &results {
+    for runs in results {
         let s = summarize(runs);
         out!(
             "{:<9} {:<7} {:<9} {:>7.1}% {:>8.1}% {:>10} {:>9.3} {:>7} {:>7.4} {:>7.4} {:>9.1} {:>10.1} {:>10.1}",
@@ -489,9 +509,6 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
             s.median_round_plan_micros,
             s.median_round_micros
         );
-    }
-    if let Some(refs) = &yardstick {
-        print_yardstick(&results, refs)?;
     }
     Ok(())
 }
