@@ -728,3 +728,43 @@ fn plan_keeps_a_disc_robot_out_of_a_gap_narrower_than_its_diameter() {
         assert!(o.status.success(), "{planner}: {}", stderr(&o));
     }
 }
+
+/// The JSON line of `ppide simulate -` on `scene` with `args`, checked to succeed.
+fn simulate_report(scene: &str, args: &[&str]) -> serde_json::Value {
+    let mut all = vec!["simulate", "-"];
+    all.extend_from_slice(args);
+    let o = ppide(&all, Some(scene));
+    assert!(o.status.success(), "{}", stderr(&o));
+    serde_json::from_str(&stdout(&o)).unwrap()
+}
+
+#[test]
+fn a_pair_overtaking_the_robot_in_zara1_is_dodged_with_exact_prediction() {
+    // ZARA1 from 120 s, the crowd crossing of docs/pedestrians.md: two people appear 1 m
+    // behind the robot at t = 1.6 s and walk 0.1 m/s faster than it. The timed check skipped
+    // a piece that began exactly on a round boundary, so the lookout's escapes went unchecked
+    // and a cornered state passed for recoverable: 10 collisions with the oracle.
+    let zara = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/eth-ucy/crowds_zara01.txt"
+    );
+    let o = ppide(
+        &["import", "eth-ucy", zara, "--from", "120", "--to", "160"],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut scene: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    scene["time_limit"] = 40.0.into();
+    let r = simulate_report(&scene.to_string(), &["--predictor", "oracle"]);
+    assert_eq!(r["reached"], true, "{r}");
+    assert_eq!(r["collisions"], 0, "{r}");
+}
+
+#[test]
+fn a_robot_steered_into_the_workspace_edge_stays_inside_and_arrives() {
+    // Seed 19, AR: an escape aimed at the wall x = 100 was interpolated to 100 + 1 ulp; outside
+    // the workspace no candidate is valid, and the robot stood there for 560 rounds.
+    let r = simulate_report(&gen_dynamic("10", "50", "19"), &["--predictor", "ar"]);
+    assert_eq!(r["reached"], true, "{r}");
+    assert_eq!(r["collisions"], 0, "{r}");
+}

@@ -348,11 +348,12 @@ fn margin_markdown(progress: &dyn Fn(&str)) -> String {
     let _ = writeln!(
         out,
         "\n## The timed mode's margin\n\nTimed safety, point robot, {MARGIN_SIMS} runs a row (seeds 1..{MARGIN_SIMS}), \
-         at 10 obstacles / 50 vertices and 50 / 250; the default margin is chosen from this table.\n"
+         at 10 obstacles / 50 vertices and 50 / 250, AR prediction; the default margin is chosen from this table.\n"
     );
     out.push_str("| obstacles | planner | predictor | margin / m | runs without collision | collisions | mean travel time / s |\n|---|---|---|---|---|---|---|\n");
     for (n, v) in [(10, 50), (50, 250)] {
-        for kind in [PredictorKind::Ar, PredictorKind::Bp] {
+        // AR only: the default is chosen on it, and BP's rows would add about half an hour.
+        for kind in [PredictorKind::Ar] {
             for m in MARGINS {
                 let row = Row::timed(Some(kind), 0.0, 0.0);
                 let mut configs = [config(Which::Ppide, &row), config(Which::Astar, &row)];

@@ -529,6 +529,13 @@ impl Workspace {
         }
         .contains(p)
     }
+
+    /// The nearest point of the closed rectangle: `p` itself when it is inside. For points
+    /// computed by interpolation, which can land an ulp outside a wall they were aimed at.
+    #[inline]
+    pub fn clamp(&self, p: DVec2) -> DVec2 {
+        p.clamp(self.min, self.max)
+    }
 }
 
 #[cfg(test)]

@@ -156,9 +156,10 @@ pub fn candidates(s: &Setting) -> Vec<Candidate> {
     push(Kind::Wait, TimedPath::wait(s.pos, s.t, s.until));
     if let Some(prev) = s.previous
         && prev.end().0 > s.t
-        && prev.position(s.t) == s.pos
+        && s.workspace.clamp(prev.position(s.t)) == s.pos
     {
-        push(Kind::Tail, prev.between(s.t, s.until).hold_until(s.until));
+        let tail = prev.between(s.t, s.until).clamped(s.workspace);
+        push(Kind::Tail, tail.hold_until(s.until));
     }
     if !s.trail.is_empty() {
         let mut back = vec![s.pos];

@@ -90,21 +90,28 @@ pub fn evaluate(
         }
         'pieces: for (a, b, t0, t1) in motion.pieces() {
             // Cut the piece at round boundaries: each round of lead has its own need.
-            let first = ((t0 - needs.t) / needs.round).floor().max(0.0) as usize;
+            let mut lead = ((t0 - needs.t) / needs.round).floor().max(0.0) as usize;
             let mut start = t0;
-            let mut lead = first;
-            while start < t1 || (start == t1 && t0 == t1) {
+            let lerp = |t: f64| {
+                if t1 > t0 {
+                    a.lerp(b, (t - t0) / (t1 - t0))
+                } else {
+                    a
+                }
+            };
+            loop {
                 if start >= v.safe_until {
                     break 'pieces;
                 }
-                let end = (needs.t + (lead + 1) as f64 * needs.round).min(t1);
-                let lerp = |t: f64| {
-                    if t1 > t0 {
-                        a.lerp(b, (t - t0) / (t1 - t0))
-                    } else {
-                        a
-                    }
-                };
+                let boundary = needs.t + (lead + 1) as f64 * needs.round;
+                if boundary <= start && start < t1 {
+                    // The division rounded down across a boundary (a piece starting exactly
+                    // on one): the piece belongs to the next lead. Checking an empty
+                    // interval and stopping there left the whole piece unchecked.
+                    lead += 1;
+                    continue;
+                }
+                let end = boundary.min(t1);
                 let need = needs.at(i, lead);
                 let c = Check {
                     need,
@@ -118,7 +125,7 @@ pub fn evaluate(
                     v.safe_until = v.safe_until.min(t);
                     break 'pieces;
                 }
-                if end <= start {
+                if end >= t1 {
                     break;
                 }
                 start = end;
@@ -146,7 +153,7 @@ pub const ESCAPE_HEADINGS: usize = 16;
 
 /// How long the best escape from `end` (standing still, or straight at full or half speed in
 /// one of [`ESCAPE_HEADINGS`] headings, stopping at the workspace's edge) stays clear after
-/// `from`: `lookout.until` if one stays clear all the way.
+/// `from`, and that escape: `lookout.until` if one stays clear all the way.
 fn escape(
     end: DVec2,
     from: f64,
@@ -154,14 +161,17 @@ fn escape(
     reach: &[Reach],
     needs: &Needs,
     lookout: &Lookout,
-) -> f64 {
-    let mut best = f64::NEG_INFINITY;
+) -> (f64, Option<TimedPath>) {
+    let mut best: (f64, Option<TimedPath>) = (f64::NEG_INFINITY, None);
     let mut try_one = |m: TimedPath| {
         if !m.inside(&lookout.workspace) {
             return false;
         }
-        best = best.max(evaluate(&m, futures, reach, needs).safe_until);
-        best >= lookout.until
+        let lasting = evaluate(&m, futures, reach, needs).safe_until;
+        if lasting > best.0 {
+            best = (lasting, Some(m));
+        }
+        best.0 >= lookout.until
     };
     if try_one(TimedPath::wait(end, from, lookout.until)) {
         return best;
@@ -185,6 +195,18 @@ fn escape(
     best
 }
 
+/// The candidate's motion followed by its escape: the plan B that the next round is offered
+/// again (as the rest of this round's choice), so that the escape the lookout found stays
+/// available instead of only being known to exist.
+fn with_escape(motion: &TimedPath, escape: Option<TimedPath>) -> TimedPath {
+    let Some(e) = escape else {
+        return motion.clone();
+    };
+    let mut samples = motion.samples().to_vec();
+    samples.extend(e.samples().iter().skip(1).copied());
+    TimedPath::from_samples(samples)
+}
+
 /// The choice among the candidates.
 ///
 /// A candidate is *safe* when it is predicted clear of every obstacle, by the clearances
@@ -201,16 +223,19 @@ fn escape(
 /// round and fails later is better than one that fails now by less; with exact prediction the
 /// rest of last round's choice is clear for this round, so the robot never walks into a
 /// predicted contact it could have postponed.
+///
+/// Returns the chosen candidate's index, its verdict, and its motion followed by the best
+/// escape found from its end (for the next round's "rest of last round's choice").
 pub fn choose(
     candidates: &[Candidate],
     futures: &[MovingObstacle],
     reach: &[Reach],
     needs: &Needs,
     lookout: &Lookout,
-) -> (usize, Verdict) {
+) -> (usize, Verdict, TimedPath) {
     let mut order: Vec<usize> = (0..candidates.len()).collect();
     order.sort_by(|&a, &b| candidates[a].remaining.total_cmp(&candidates[b].remaining));
-    let mut best_safe: Option<(usize, Verdict, f64)> = None;
+    let mut best_safe: Option<(usize, Verdict, f64, Option<TimedPath>)> = None;
     let mut best_unsafe: Option<(usize, Verdict)> = None;
     for i in order {
         let c = &candidates[i];
@@ -226,22 +251,110 @@ pub fn choose(
             }
             continue;
         }
-        let lasting = escape(end, until, futures, reach, needs, lookout);
+        let (lasting, way_out) = escape(end, until, futures, reach, needs, lookout);
         if lasting >= lookout.until {
-            return (i, v);
+            return (i, v, with_escape(&c.motion, way_out));
         }
-        if best_safe.is_none_or(|(_, _, l)| lasting > l) {
-            best_safe = Some((i, v, lasting));
+        if best_safe.as_ref().is_none_or(|b| lasting > b.2) {
+            best_safe = Some((i, v, lasting, way_out));
         }
     }
-    if let Some((i, v, _)) = best_safe {
-        return (i, v);
+    if let Some((i, v, _, way_out)) = best_safe {
+        return (i, v, with_escape(&candidates[i].motion, way_out));
     }
-    best_unsafe.unwrap_or((
-        0,
-        Verdict {
-            safe_until: f64::NEG_INFINITY,
-            min_clearance: f64::NEG_INFINITY,
-        },
-    ))
+    match best_unsafe {
+        Some((i, v)) => (i, v, candidates[i].motion.clone()),
+        None => {
+            let v = Verdict {
+                safe_until: f64::NEG_INFINITY,
+                min_clearance: f64::NEG_INFINITY,
+            };
+            let motion = candidates.first().map(|c| c.motion.clone());
+            (
+                0,
+                v,
+                motion.unwrap_or_else(|| TimedPath::wait(DVec2::ZERO, 0.0, 0.0)),
+            )
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ppide_geometry::{Obstacle, Segment};
+    use ppide_motion::{Motion, Trajectory};
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    /// A wall sweeping right at 1 m/s, reaching x = 10 at t = 10 + `t`.
+    fn wall_arriving_after(t: f64) -> MovingObstacle {
+        let wall = Obstacle::Linear(Segment::new(v(-t, 0.), v(-t, 10.)).unwrap());
+        MovingObstacle::new(
+            wall,
+            Motion::new(Trajectory::Linear {
+                velocity: v(1., 0.),
+            }),
+        )
+    }
+
+    #[test]
+    fn a_wait_starting_on_a_round_boundary_is_checked_all_the_way() {
+        // The round starts accumulate like the harness's (t += round), so that for some of
+        // them (t + 2 round - t) / round rounds below 2: the wait then began in an empty
+        // interval at the boundary, and the check stopped there, leaving the whole wait
+        // unchecked (a recorded crowd crossing was declared recoverable that way, and then
+        // cornered).
+        let round = 0.4;
+        let mut t = 0.0;
+        let mut missed = Vec::new();
+        for k in 0..200 {
+            let o = wall_arriving_after(t);
+            let futures = [o];
+            let until = t + 2.0 * round;
+            let reach = reaches(&futures, t, until + 20.0);
+            let needs = Needs {
+                t,
+                round,
+                by_lead: vec![vec![0.4; 8]],
+            };
+            let wait = TimedPath::wait(v(10., 5.), until, until + 20.0);
+            let verdict = evaluate(&wait, &futures, &reach, &needs);
+            // The wall is 10 m away at t and moves at 1 m/s: it comes within 0.4 m at t + 9.6.
+            if (verdict.safe_until - (t + 9.6)).abs() > 0.05 {
+                missed.push((k, t, verdict.safe_until));
+            }
+            t += round;
+        }
+        assert!(missed.is_empty(), "{missed:?}");
+    }
+
+    #[test]
+    fn the_choice_comes_with_its_escape() {
+        // Nothing to avoid: the first candidate is recoverable, and its continuation is its
+        // motion followed by the escape (standing still at its end until the lookout's end).
+        let motion = TimedPath::along(&[v(1., 1.), v(3., 1.)], 1.0, 0.0, 2.0);
+        let c = Candidate {
+            kind: crate::candidates::Kind::Wait,
+            motion: motion.clone(),
+            remaining: 0.0,
+        };
+        let lookout = Lookout {
+            until: 6.0,
+            speed: 1.0,
+            workspace: ppide_geometry::Workspace::new(v(0., 0.), v(10., 10.)).unwrap(),
+        };
+        let needs = Needs {
+            t: 0.0,
+            round: 1.0,
+            by_lead: Vec::new(),
+        };
+        let (i, verdict, plan_b) = choose(&[c], &[], &[], &needs, &lookout);
+        assert_eq!(i, 0);
+        assert!(verdict.safe(2.0));
+        assert_eq!(plan_b.end(), (6.0, v(3., 1.)));
+        assert_eq!(plan_b.between(0.0, 2.0), motion);
+    }
 }

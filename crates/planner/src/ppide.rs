@@ -39,6 +39,16 @@ const ON_PLAN: f64 = 1e-9;
 /// let the robot be cornered in 1 to 3% of runs; with 4, in none of 300).
 pub const LOOKOUT: usize = 4;
 
+/// The shortest lookout in seconds, whatever the round: with short rounds (0.4 s among
+/// recorded pedestrians) four rounds look only 1.6 s ahead, and a pair of people overtaking the
+/// robot from behind at 0.1 m/s more than its speed closed the trap after the lookout said the
+/// robot could still get out. Four seconds is four of Table 3's one-second rounds, so the
+/// lookout there is [`LOOKOUT`] rounds exactly.
+pub const LOOKOUT_SECONDS: f64 = 4.0;
+
+/// The most rounds the lookout takes, to bound the work with very short rounds.
+pub const MAX_LOOKOUT: usize = 40;
+
 /// The robot's earlier positions kept for the "back the way it came" candidate.
 const TRAIL: usize = 8;
 
@@ -101,7 +111,7 @@ impl RoundPlanner {
     /// need plus the obstacle's recent prediction error at that lead.
     fn needs(&self, problem: &DynamicProblem, t: f64) -> Needs {
         let need = self.need(problem);
-        let leads = self.cfg.horizon + self.lookout_rounds();
+        let leads = self.cfg.horizon + self.lookout_rounds(problem.round);
         Needs {
             t,
             round: problem.round,
@@ -132,12 +142,17 @@ impl RoundPlanner {
         }
     }
 
-    /// Rounds beyond the horizon the timed mode predicts, to tell durable candidates.
-    fn lookout_rounds(&self) -> usize {
-        if self.cfg.safety == Safety::Timed {
-            LOOKOUT
+    /// Rounds beyond the horizon the timed mode predicts, to tell durable candidates: at least
+    /// [`LOOKOUT`] rounds and [`LOOKOUT_SECONDS`], at most [`MAX_LOOKOUT`] rounds.
+    fn lookout_rounds(&self, round: f64) -> usize {
+        if self.cfg.safety != Safety::Timed {
+            return 0;
+        }
+        let by_time = (LOOKOUT_SECONDS / round).ceil();
+        if by_time > LOOKOUT as f64 {
+            (by_time as usize).min(MAX_LOOKOUT)
         } else {
-            0
+            LOOKOUT
         }
     }
 
@@ -148,7 +163,7 @@ impl RoundPlanner {
         self.errors.observe(self.round, &sensed, &present, &reach);
         self.forecaster.sense_present(&sensed, &present);
         let clock = Instant::now();
-        let steps = self.cfg.horizon + self.lookout_rounds();
+        let steps = self.cfg.horizon + self.lookout_rounds(p.round);
         let mut ahead = self.forecaster.predict(&p.obstacles, t, p.round, steps);
         let implausible = if self.cfg.safety == Safety::Timed {
             self.forecaster.screen(&mut ahead, &reach, p.round)
@@ -227,16 +242,18 @@ impl RoundPlanner {
         };
         let cands: Vec<Candidate> = candidates(&setting);
         let lookout = Lookout {
-            until: until + self.lookout_rounds() as f64 * p.round,
+            until: until + self.lookout_rounds(p.round) as f64 * p.round,
             speed: p.speed,
             workspace: p.workspace,
         };
         let reach = reaches(&futures, t, lookout.until);
-        let (i, verdict) = choose(&cands, &futures, &reach, &self.needs(p, t), &lookout);
-        let chosen = cands
-            .get(i)
-            .map_or_else(|| TimedPath::wait(pos, t, until), |c| c.motion.clone());
-        let executed = chosen.between(t, t + p.round);
+        let (i, verdict, plan_b) = choose(&cands, &futures, &reach, &self.needs(p, t), &lookout);
+        let chosen = if cands.get(i).is_some() {
+            plan_b.clamped(&p.workspace)
+        } else {
+            TimedPath::wait(pos, t, until)
+        };
+        let executed = chosen.between(t, t + p.round).clamped(&p.workspace);
         self.previous = Some(chosen);
         (executed, verdict)
     }

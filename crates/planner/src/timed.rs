@@ -117,6 +117,16 @@ impl TimedPath {
         self.samples.iter().all(|s| s.1 == at)
     }
 
+    /// The same path with every sample moved to the nearest point of the workspace: an
+    /// interpolated position aimed at a wall can land an ulp beyond it, and a robot outside the
+    /// workspace has no candidate left (a run stood still for 560 rounds at x = 100 + 1 ulp).
+    pub fn clamped(mut self, ws: &Workspace) -> TimedPath {
+        for s in &mut self.samples {
+            s.1 = ws.clamp(s.1);
+        }
+        self
+    }
+
     /// Whether every sample lies in the workspace (then, the workspace being convex, so does
     /// every piece).
     pub fn inside(&self, ws: &Workspace) -> bool {
@@ -164,6 +174,18 @@ mod tests {
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)
+    }
+
+    #[test]
+    fn an_interpolated_point_an_ulp_past_the_wall_is_clamped_back() {
+        let ws = Workspace::new(v(0., 0.), v(100., 100.)).unwrap();
+        let outside = v(f64::from_bits(100f64.to_bits() + 1), 56.3);
+        let p = TimedPath::from_samples(vec![(0.0, v(99.5, 55.0)), (1.0, outside)]);
+        assert!(!p.inside(&ws));
+        let q = p.clamped(&ws);
+        assert!(q.inside(&ws));
+        assert_eq!(q.end(), (1.0, v(100., 56.3)));
+        assert_eq!(q.start(), (0.0, v(99.5, 55.0)));
     }
 
     #[test]
