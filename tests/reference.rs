@@ -175,3 +175,29 @@ fn bad_reference_options_are_one_error_line_and_exit_code_2() {
         assert!(stderr(&o).starts_with(message), "{}", stderr(&o));
     }
 }
+
+/// Two blocks overtaking the robot from behind at 1.1 times its speed, side by side, in a
+/// corridor: the gap between them is narrower than the robot. PPIDE with exact prediction
+/// follows its plan until it is cornered (docs/dynamic.md, "What remains"); the reference
+/// steps aside in time, so those collisions are avoidable.
+const OVERTAKING_PAIR: &str = r#"{"workspace": {"min": [0, 0], "max": [30, 10]}, "start": [2, 5], "goal": [28, 5],
+ "robot": {"radius": 0.3, "speed": 1.2}, "round": 0.4, "time_limit": 60,
+ "obstacles": [
+  {"kind": "polygon", "vertices": [[0.2, 4.1], [0.8, 4.1], [0.8, 4.7], [0.2, 4.7]], "motion": {"type": "linear", "velocity": [1.32, 0]}},
+  {"kind": "polygon", "vertices": [[0.2, 5.3], [0.8, 5.3], [0.8, 5.9], [0.2, 5.9]], "motion": {"type": "linear", "velocity": [1.32, 0]}},
+  {"kind": "segment", "vertices": [[0, 3.0], [20, 3.0]]},
+  {"kind": "segment", "vertices": [[0, 7.0], [20, 7.0]]}
+ ]}"#;
+
+#[test]
+fn an_overtaking_pair_in_a_corridor_is_avoidable_with_the_margin() {
+    let o = ppide(
+        &["simulate", "-", "--planner", "spacetime", "--margin", "0.1"],
+        Some(OVERTAKING_PAIR),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r = json(&stdout(&o));
+    assert_eq!(r["reached"], true, "{r}");
+    assert_eq!(r["collisions"], 0, "{r}");
+    assert!(r["min_clearance"].as_f64().unwrap() >= 0.1, "{r}");
+}
