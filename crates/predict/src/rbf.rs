@@ -26,8 +26,8 @@ fn bias(spread: f64) -> f64 {
 /// That system has one more unknown than equations. MATLAB's `/` (mrdivide) returns the
 /// column-pivoted QR *basic* solution, not the minimum-norm one; the two interpolate the
 /// training targets equally but extrapolate differently, so we use the basic solution
-/// ([`basic_solution`]) to match MATLAB. newrbe applies no input or output scaling, so neither
-/// do we: SPREAD is in the units of the data.
+/// (`basic_solution` in the crate-private `linalg`) to match MATLAB. newrbe applies no input
+/// or output scaling, so neither do we: SPREAD is in the units of the data.
 #[derive(Debug, Clone)]
 pub struct Rbf {
     framing: Framing,
