@@ -2,7 +2,7 @@
 //! arguments are parsed by clap (`cargo xtask --help`, `cargo xtask <task> --help`).
 //!
 //! - `cargo xtask tables [--quick | --check]`: regenerate docs/tables.md (the paper's tables
-//!   with our figures beside them; about ten minutes, for the BP rows of Table 3); `--quick`
+//!   with our figures beside them; over an hour on 2 cores, for the BP rows of Table 3); `--quick`
 //!   regenerates only the fast sections and keeps the full Table 3; `--check` fails when the
 //!   fast sections are stale.
 //! - `cargo xtask pedestrians [--quick | --check]`: regenerate docs/pedestrians.md and
@@ -34,7 +34,7 @@ use std::process::{Command, ExitCode};
 #[derive(Parser)]
 #[command(name = "cargo xtask", bin_name = "cargo xtask")]
 enum Task {
-    /// Regenerate docs/tables.md and its pictures (about ten minutes, for Table 3's BP rows).
+    /// Regenerate docs/tables.md and its pictures (over an hour on 2 cores, for Table 3's BP rows).
     Tables(Mode),
     /// Regenerate docs/pedestrians.md and its pictures (a few minutes, for the BP rows).
     Pedestrians(Mode),

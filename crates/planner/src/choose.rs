@@ -13,6 +13,52 @@ use ppide_motion::clearance::{Check, check};
 /// the check demands from rotating or accelerating obstacles.
 pub const SAFETY_STEP: f64 = 0.02;
 
+/// The most sub-steps the timed check takes in one round, over all candidates, escapes and
+/// obstacles. Obstacles that turn fast and far (a vertex 80 m from the centre, at 1 rad/s: 4000
+/// sub-steps a second) made one round take a second and a run of thousands of rounds take
+/// hours. Past the budget, every check left is taken as failing at its start: conservative,
+/// never optimistic. Table 3's busiest round and the crowd crossings' stay far below it
+/// (docs/dynamic.md).
+pub const MAX_CHECK_SUBSTEPS: usize = 2_000_000;
+
+/// What is left of a round's [`MAX_CHECK_SUBSTEPS`].
+#[derive(Debug)]
+pub struct Budget {
+    left: usize,
+}
+
+impl Budget {
+    /// A whole round's budget.
+    pub fn new() -> Budget {
+        Budget {
+            left: MAX_CHECK_SUBSTEPS,
+        }
+    }
+
+    /// Takes the sub-steps that checking `o` over `[t0, t1]` may need (an upper estimate, as
+    /// `clearance::check` counts them); false, taking nothing, when they do not fit.
+    fn take(&mut self, o: &MovingObstacle, t0: f64, t1: f64) -> bool {
+        let cost = if o.uniform_on(t0, t1) {
+            1.0
+        } else {
+            (o.max_vertex_speed(t0, t1) * (t1 - t0) / SAFETY_STEP).ceil() + 1.0
+        };
+        if cost.is_finite() && cost <= self.left as f64 {
+            self.left -= cost as usize;
+            true
+        } else {
+            self.left = 0;
+            false
+        }
+    }
+}
+
+impl Default for Budget {
+    fn default() -> Budget {
+        Budget::new()
+    }
+}
+
 /// What the check found for one candidate.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Verdict {
@@ -73,6 +119,7 @@ pub fn evaluate(
     futures: &[MovingObstacle],
     reach: &[Reach],
     needs: &Needs,
+    budget: &mut Budget,
 ) -> Verdict {
     let until = motion.end().0;
     let mut v = Verdict {
@@ -119,6 +166,10 @@ pub fn evaluate(
                     step: SAFETY_STEP,
                     conservative: true,
                 };
+                if !budget.take(o, start, end) {
+                    v.safe_until = v.safe_until.min(start);
+                    break 'pieces;
+                }
                 let got = check(o, lerp(start), lerp(end), start, end, &c);
                 v.min_clearance = v.min_clearance.min(got.min - need);
                 if let Some(t) = got.first_below {
@@ -161,13 +212,14 @@ fn escape(
     reach: &[Reach],
     needs: &Needs,
     lookout: &Lookout,
+    budget: &mut Budget,
 ) -> (f64, Option<TimedPath>) {
     let mut best: (f64, Option<TimedPath>) = (f64::NEG_INFINITY, None);
     let mut try_one = |m: TimedPath| {
         if !m.inside(&lookout.workspace) {
             return false;
         }
-        let lasting = evaluate(&m, futures, reach, needs).safe_until;
+        let lasting = evaluate(&m, futures, reach, needs, budget).safe_until;
         if lasting > best.0 {
             best = (lasting, Some(m));
         }
@@ -237,9 +289,10 @@ pub fn choose(
     order.sort_by(|&a, &b| candidates[a].remaining.total_cmp(&candidates[b].remaining));
     let mut best_safe: Option<(usize, Verdict, f64, Option<TimedPath>)> = None;
     let mut best_unsafe: Option<(usize, Verdict)> = None;
+    let mut budget = Budget::new();
     for i in order {
         let c = &candidates[i];
-        let v = evaluate(&c.motion, futures, reach, needs);
+        let v = evaluate(&c.motion, futures, reach, needs, &mut budget);
         let (until, end) = c.motion.end();
         if !v.safe(until) {
             let better = best_unsafe.is_none_or(|(_, b)| {
@@ -251,7 +304,7 @@ pub fn choose(
             }
             continue;
         }
-        let (lasting, way_out) = escape(end, until, futures, reach, needs, lookout);
+        let (lasting, way_out) = escape(end, until, futures, reach, needs, lookout, &mut budget);
         if lasting >= lookout.until {
             return (i, v, with_escape(&c.motion, way_out));
         }
@@ -321,7 +374,7 @@ mod tests {
                 by_lead: vec![vec![0.4; 8]],
             };
             let wait = TimedPath::wait(v(10., 5.), until, until + 20.0);
-            let verdict = evaluate(&wait, &futures, &reach, &needs);
+            let verdict = evaluate(&wait, &futures, &reach, &needs, &mut Budget::new());
             // The wall is 10 m away at t and moves at 1 m/s: it comes within 0.4 m at t + 9.6.
             if (verdict.safe_until - (t + 9.6)).abs() > 0.05 {
                 missed.push((k, t, verdict.safe_until));
@@ -329,6 +382,30 @@ mod tests {
             t += round;
         }
         assert!(missed.is_empty(), "{missed:?}");
+    }
+
+    #[test]
+    fn a_check_past_the_round_budget_fails_at_its_start() {
+        // A 90 m bar spinning at 1 rad/s: its far end moves 45 m/s, 2250 sub-steps a second,
+        // so a 20 s wait needs 45 000; with 1000 left the wait is taken as unsafe from its start.
+        let bar = Obstacle::Linear(Segment::new(v(0., 50.), v(90., 50.)).unwrap());
+        let o = MovingObstacle::new(bar, Motion::new(Trajectory::Static).with_spin(1.0));
+        let futures = [o];
+        let reach = reaches(&futures, 0.0, 20.0);
+        let needs = Needs {
+            t: 0.0,
+            round: 1.0,
+            by_lead: vec![vec![0.4; 4]],
+        };
+        let wait = TimedPath::wait(v(45., 10.), 0.0, 20.0);
+        let mut small = Budget { left: 1000 };
+        let verdict = evaluate(&wait, &futures, &reach, &needs, &mut small);
+        assert_eq!(verdict.safe_until, 0.0);
+        assert_eq!(small.left, 0);
+        // With a whole round's budget the same wait is checked: the bar reaches (45, 10) when
+        // it has turned far enough, not at the start.
+        let verdict = evaluate(&wait, &futures, &reach, &needs, &mut Budget::new());
+        assert!(verdict.safe_until > 0.5, "{verdict:?}");
     }
 
     #[test]

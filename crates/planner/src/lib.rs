@@ -48,7 +48,7 @@ mod timed;
 mod uncertainty;
 
 pub use candidates::{Candidate, Kind as CandidateKind};
-pub use choose::SAFETY_STEP;
+pub use choose::{MAX_CHECK_SUBSTEPS, SAFETY_STEP};
 pub use cspace::PLAN_EXTRA;
 pub use forecast::{Forecast, Forecaster, MAX_SENSED, PLAUSIBLE_FACTOR, PLAUSIBLE_SLACK};
 pub use judge::{Collision, SUBSTEP_MOVE};
