@@ -43,6 +43,9 @@ pub struct Clearance {
     pub min: f64,
     /// The first time the distance was below `need`, if it was.
     pub first_below: Option<f64>,
+    /// The distance evaluations the check took (the broad phase's counts one): its cost, for
+    /// callers that bound their work.
+    pub substeps: usize,
 }
 
 /// The robot's position in the obstacle's body frame at time t (where the base shape is).
@@ -74,6 +77,7 @@ pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check
         return Clearance {
             min: f64::INFINITY,
             first_below: None,
+            substeps: 0,
         };
     };
     if (p0, p1) != (t0, t0 + dt) {
@@ -93,6 +97,7 @@ pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check
         return Clearance {
             min: far,
             first_below: None,
+            substeps: 1,
         };
     }
     let robot = |t: f64| {
@@ -108,6 +113,7 @@ pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check
     let mut out = Clearance {
         min: f64::INFINITY,
         first_below: None,
+        substeps: 1,
     };
     for w in cuts.windows(2) {
         let (ta, tb) = (w[0], w[1]);
@@ -127,6 +133,7 @@ pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check
                 if c.conservative { c.step } else { 0.0 },
             )
         };
+        out.substeps += steps;
         for k in 0..steps {
             let (sa, sb) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
             let (ua, ub) = (ta + (tb - ta) * sa, ta + (tb - ta) * sb);
@@ -135,7 +142,9 @@ pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check
             out.min = out.min.min(d);
             if d < c.need && out.first_below.is_none() {
                 out.first_below = Some(if uniform {
-                    first_below_on_chord(o, p, q, ua, ub, c)
+                    let (t, n) = first_below_on_chord(o, p, q, ua, ub, c);
+                    out.substeps += n;
+                    t
                 } else {
                     ua
                 });
@@ -146,7 +155,8 @@ pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check
 }
 
 /// The first time along a straight relative chord (from `p` at `ta` to `q` at `tb`) that the
-/// distance drops below `need`, to within `step` of relative motion.
+/// distance drops below `need`, to within `step` of relative motion, and the evaluations it
+/// took.
 fn first_below_on_chord(
     o: &MovingObstacle,
     p: DVec2,
@@ -154,7 +164,7 @@ fn first_below_on_chord(
     ta: f64,
     tb: f64,
     c: &Check,
-) -> f64 {
+) -> (f64, usize) {
     let n = (p.distance(q) / c.step).ceil();
     let n = if n.is_finite() {
         (n as usize).clamp(1, MAX_SUBSTEPS)
@@ -164,10 +174,10 @@ fn first_below_on_chord(
     for k in 0..n {
         let (sa, sb) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
         if chord_distance(o, p.lerp(q, sa), p.lerp(q, sb)) < c.need {
-            return ta + (tb - ta) * sa;
+            return (ta + (tb - ta) * sa, k + 1);
         }
     }
-    ta
+    (ta, n)
 }
 
 /// The smallest distance over the interval, exactly where the obstacle translates uniformly

@@ -16,9 +16,10 @@ pub const SAFETY_STEP: f64 = 0.02;
 /// The most sub-steps the timed check takes in one round, over all candidates, escapes and
 /// obstacles. Obstacles that turn fast and far (a vertex 80 m from the centre, at 1 rad/s: 4000
 /// sub-steps a second) made one round take a second and a run of thousands of rounds take
-/// hours. Past the budget, every check left is taken as failing at its start: conservative,
-/// never optimistic. Table 3's busiest round and the crowd crossings' stay far below it
-/// (docs/dynamic.md).
+/// hours. Once a round has spent it (counted by `Clearance::substeps`, so the last check may
+/// overrun it by one check's sub-steps), every check left is taken as failing at its start:
+/// conservative, never optimistic. Table 3's and the crowd crossings' busiest rounds stay far
+/// below it (docs/scenario.md).
 pub const MAX_CHECK_SUBSTEPS: usize = 2_000_000;
 
 /// What is left of a round's [`MAX_CHECK_SUBSTEPS`].
@@ -35,21 +36,14 @@ impl Budget {
         }
     }
 
-    /// Takes the sub-steps that checking `o` over `[t0, t1]` may need (an upper estimate, as
-    /// `clearance::check` counts them); false, taking nothing, when they do not fit.
-    fn take(&mut self, o: &MovingObstacle, t0: f64, t1: f64) -> bool {
-        let cost = if o.uniform_on(t0, t1) {
-            1.0
-        } else {
-            (o.max_vertex_speed(t0, t1) * (t1 - t0) / SAFETY_STEP).ceil() + 1.0
-        };
-        if cost.is_finite() && cost <= self.left as f64 {
-            self.left -= cost as usize;
-            true
-        } else {
-            self.left = 0;
-            false
-        }
+    /// Whether any is left.
+    fn any(&self) -> bool {
+        self.left > 0
+    }
+
+    /// Spends what a check took (`Clearance::substeps`).
+    fn spend(&mut self, substeps: usize) {
+        self.left = self.left.saturating_sub(substeps);
     }
 }
 
@@ -166,11 +160,12 @@ pub fn evaluate(
                     step: SAFETY_STEP,
                     conservative: true,
                 };
-                if !budget.take(o, start, end) {
+                if !budget.any() {
                     v.safe_until = v.safe_until.min(start);
                     break 'pieces;
                 }
                 let got = check(o, lerp(start), lerp(end), start, end, &c);
+                budget.spend(got.substeps);
                 v.min_clearance = v.min_clearance.min(got.min - need);
                 if let Some(t) = got.first_below {
                     v.safe_until = v.safe_until.min(t);
@@ -386,8 +381,10 @@ mod tests {
 
     #[test]
     fn a_check_past_the_round_budget_fails_at_its_start() {
-        // A 90 m bar spinning at 1 rad/s: its far end moves 45 m/s, 2250 sub-steps a second,
-        // so a 20 s wait needs 45 000; with 1000 left the wait is taken as unsafe from its start.
+        // A 90 m bar spinning at 1 rad/s about its middle: its ends move at 45 m/s, 2250
+        // sub-steps a second. It sweeps over (45, 10), 40 m below its middle, after a quarter
+        // turn (about 1.56 s, with the 0.4 m need). With 1000 sub-steps left, the first round
+        // of the wait is checked (a check in progress finishes) and the rest fails at its start.
         let bar = Obstacle::Linear(Segment::new(v(0., 50.), v(90., 50.)).unwrap());
         let o = MovingObstacle::new(bar, Motion::new(Trajectory::Static).with_spin(1.0));
         let futures = [o];
@@ -400,12 +397,11 @@ mod tests {
         let wait = TimedPath::wait(v(45., 10.), 0.0, 20.0);
         let mut small = Budget { left: 1000 };
         let verdict = evaluate(&wait, &futures, &reach, &needs, &mut small);
-        assert_eq!(verdict.safe_until, 0.0);
-        assert_eq!(small.left, 0);
-        // With a whole round's budget the same wait is checked: the bar reaches (45, 10) when
-        // it has turned far enough, not at the start.
+        assert_eq!(verdict.safe_until, 1.0);
+        assert!(!small.any());
+        // With a whole round's budget the same wait is checked until the bar arrives.
         let verdict = evaluate(&wait, &futures, &reach, &needs, &mut Budget::new());
-        assert!(verdict.safe_until > 0.5, "{verdict:?}");
+        assert!((1.5..1.6).contains(&verdict.safe_until), "{verdict:?}");
     }
 
     #[test]
