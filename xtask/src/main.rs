@@ -277,18 +277,7 @@ fn tables((check, quick): (bool, bool)) -> ExitCode {
         return ExitCode::SUCCESS;
     }
     files.push((xtask::TABLES_PATH.to_string(), fresh));
-    for (f, text) in &files {
-        let target = root.join(f);
-        if let Some(dir) = target.parent() {
-            let _ = std::fs::create_dir_all(dir);
-        }
-        if let Err(e) = std::fs::write(&target, text) {
-            eprintln!("xtask: {}: {e}", target.display());
-            return ExitCode::FAILURE;
-        }
-        eprintln!("wrote {f}");
-    }
-    ExitCode::SUCCESS
+    write_files(&root, &files)
 }
 
 fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
@@ -341,7 +330,12 @@ fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
         eprintln!("{} and its picture are up to date", ped::PEDESTRIANS_PATH);
         return ExitCode::SUCCESS;
     }
-    for (f, text) in &files {
+    write_files(&root, &files)
+}
+
+/// Writes generated files under the workspace root, naming each; the first failure ends it.
+fn write_files(root: &std::path::Path, files: &[(String, String)]) -> ExitCode {
+    for (f, text) in files {
         let target = root.join(f);
         if let Some(dir) = target.parent() {
             let _ = std::fs::create_dir_all(dir);
