@@ -39,11 +39,12 @@ const ON_PLAN: f64 = 1e-9;
 /// let the robot be cornered in 1 to 3% of runs; with 4, in none of 300).
 pub const LOOKOUT: usize = 4;
 
-/// The shortest lookout in seconds, whatever the round: with short rounds (0.4 s among
-/// recorded pedestrians) four rounds look only 1.6 s ahead, and a pair of people overtaking the
-/// robot from behind at 0.1 m/s more than its speed closed the trap after the lookout said the
-/// robot could still get out. Four seconds is four of Table 3's one-second rounds, so the
-/// lookout there is [`LOOKOUT`] rounds exactly.
+/// The shortest lookout in seconds, whatever the round: how soon a trap closes does not depend
+/// on how often the robot replans. With the pedestrians' 0.4 s rounds four rounds look only
+/// 1.6 s ahead; measured on the 37 crowd crossings with exact prediction, 4 rounds left one
+/// crossing with a collision and 4 s none (with cv and AR, 1 and 2 fewer crossings succeed:
+/// within the noise of 37). Four seconds is four of Table 3's one-second rounds, so the lookout
+/// there is [`LOOKOUT`] rounds exactly.
 pub const LOOKOUT_SECONDS: f64 = 4.0;
 
 /// The most rounds the lookout takes, to bound the work with very short rounds.
