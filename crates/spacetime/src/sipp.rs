@@ -147,12 +147,7 @@ fn expand(
 ) {
     let (t, b) = (book.g[s as usize], field.interval(s).1);
     let half = 0.5 * tau;
-    let (first, count) = {
-        let (first, spans) = field.safe(w);
-        // Intervals that end before the earliest arrival are of no use.
-        let k0 = spans.partition_point(|iv| iv.1 < t + tau);
-        (first + k0 as u32, spans.len() - k0)
-    };
+    let (first, count) = usable_intervals(field, w, t + tau);
     book.grow(field.states());
     for state in first..first + count as u32 {
         let (a2, b2) = field.interval(state);
@@ -177,6 +172,14 @@ fn expand(
     }
 }
 
+/// The first of `w`'s safe-interval states that does not end before `arrival` (earlier ones
+/// are of no use), and how many there are from it on.
+fn usable_intervals(field: &mut Field<'_>, w: Vertex, arrival: f64) -> (u32, usize) {
+    let (first, spans) = field.safe(w);
+    let k0 = spans.partition_point(|iv| iv.1 < arrival);
+    (first + k0 as u32, spans.len() - k0)
+}
+
 /// Pushes every state of `w` reachable from state `s` over a join of the start or goal, from
 /// `a` to `b`, taking `tau` seconds: the earliest departure tried that the continuous check
 /// clears, for each of w's intervals.
@@ -189,11 +192,7 @@ fn join(
     (hw, horizon): (f64, f64),
 ) {
     let (t, end) = (book.g[s as usize], field.interval(s).1);
-    let (first, count) = {
-        let (first, spans) = field.safe(w);
-        let k0 = spans.partition_point(|iv| iv.1 < t + tau);
-        (first + k0 as u32, spans.len() - k0)
-    };
+    let (first, count) = usable_intervals(field, w, t + tau);
     book.grow(field.states());
     for state in first..first + count as u32 {
         let (a2, b2) = field.interval(state);
