@@ -127,12 +127,30 @@ fn zero_length_patrol_at_a_huge_speed_is_refused_or_still() {
         Some(&moving(zero)),
         "obstacles[0].motion.speed: 1e308 is out of range",
     );
-    // At a speed in range, a patrol of zero length is an obstacle standing still.
+    // At a speed in range, a patrol of zero length is an obstacle standing still: its
+    // recorded pose never changes, and the robot, which starts clear of it, never touches it.
+    let dir = common::TempDir::new("zero-patrol");
+    let trace = dir.at("trace.json");
     let o = ppide(
-        &["simulate", "-"],
+        &["simulate", "-", "--predictor", "oracle", "--trace", &trace],
         Some(&moving(&zero.replace("1e308", "1e9"))),
     );
     assert!(o.status.success(), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(report["collisions"], 0, "{report}");
+    assert_eq!(report["reached"], true, "{report}");
+    let trace: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&trace).unwrap()).unwrap();
+    let poses: Vec<&serde_json::Value> = trace["rounds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| &r["poses"][0])
+        .collect();
+    assert!(
+        poses.len() > 1 && poses.iter().all(|p| *p == poses[0]),
+        "{poses:?}"
+    );
 }
 
 #[test]

@@ -8,14 +8,21 @@
 //!   a run over libFuzzer's `-timeout` or over its `-rss_limit_mb`;
 //! - a static plan whose path `World::path_defect` rejects, that does not run from start to
 //!   goal, or whose length is not finite; a path from one planner when the exact optimum
-//!   (`Visgraph`) says there is none, or shorter than that optimum;
-//! - a simulation report or trace with a NaN or infinite number (serialised as `null`), a
-//!   trace that does not round-trip through JSON, that `check_trace` rejects as not belonging
-//!   to its own scenario, or that the replay cannot draw.
+//!   (`Visgraph`) says there is none, or shorter than that optimum; "no path" from an exact
+//!   planner (the paper's search, the optimum) when another exact planner found one; a plan
+//!   whose own self-check failed (`Plan::self_check_failed`);
+//! - a simulation report or trace with a NaN or infinite number (serialised as `null`; the
+//!   optional figures are checked on the values themselves, where `None` and NaN differ), a
+//!   prediction missing for an obstacle that is present, a controller of ours breaking the
+//!   harness's contract, a trace that does not round-trip through JSON, that `check_trace`
+//!   rejects as not belonging to its own scenario, or that the replay cannot draw;
+//! - on small bounded scenes, a space-time reference trajectory that the judge finds
+//!   colliding, that arrives sooner than the straight line at v0, that breaks the contract, or
+//!   that the search itself rejects (`NoTrajectory::Rejected`).
 
 use ppide_astar::GridAstar;
 use ppide_geometry::{DVec2, World, path_length};
-use ppide_planner::{Forecast, Safety, SimConfig, Trace};
+use ppide_planner::{Forecast, Outcome, RunReport, Safety, SimConfig, Trace};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::{DynamicProblem, Problem, Scenario};
 use ppide_search::{PaperSearch, Planner, Visgraph, shortcut};
@@ -45,7 +52,9 @@ pub fn scenario(data: &[u8]) {
         plan_static(&problem);
     }
     if let Ok(problem) = scenario.validate_dynamic() {
-        simulate(&scenario, shorten(problem), data.len());
+        let problem = shorten(problem);
+        simulate(&scenario, problem.clone(), data.len());
+        reference(&problem);
     }
 }
 
@@ -109,9 +118,27 @@ fn plan_static(problem: &Problem) {
         ("astar", Box::new(GridAstar::default())),
     ];
     for (name, planner) in planners {
-        let Ok(plan) = planner.plan(world, start, goal) else {
-            continue;
+        let plan = match planner.plan(world, start, goal) {
+            Ok(plan) => plan,
+            // Grid A* may miss a gap narrower than its cells, and has a size limit; the exact
+            // planners may not say "no path" where the optimum found one.
+            Err(e) if name == "astar" => {
+                let _ = e;
+                continue;
+            }
+            Err(e) => {
+                assert!(
+                    optimum.is_none(),
+                    "{name}: {e} where visgraph found {:?}",
+                    optimum.as_ref().map(|p| &p.path)
+                );
+                continue;
+            }
         };
+        assert!(
+            !plan.self_check_failed,
+            "{name}: its own path failed its exact check: {plan:?}"
+        );
         let path = &plan.path;
         // Every planner verifies its path now, grid A*'s end legs included (bugs
         // "astar-end-legs", "astar-cell-centre-outside", "shortcut-breaks-valid-path": fixed).
@@ -206,29 +233,22 @@ fn simulate(scenario: &Scenario, problem: DynamicProblem, len: usize) {
     for config in configs(len, &problem) {
         let (report, trace) = ppide_planner::run(&problem, &config, true);
         let name = config.label.as_str();
-        assert!(
-            report.rounds as f64 <= MAX_ROUNDS + 1.0,
-            "{name}: {} rounds",
-            report.rounds
-        );
-        assert!(
-            report.optimum_ratio.is_none_or(f64::is_finite),
-            "{name}: optimum_ratio {:?}",
-            report.optimum_ratio
-        );
-        let report_json = serde_json::to_value(&report).expect("a report serialises");
-        assert_finite(&report_json, &format!("{name}: report"));
+        check_report(&report, name);
         let trace = trace.expect("run(.., true) returns a trace");
         assert!(trace.rounds.len() == report.rounds, "{name}: trace rounds");
-        let text = serde_json::to_string(&trace).expect("a trace serialises");
-        assert_finite(
-            &serde_json::from_str(&text).expect("serde_json reads its own output"),
-            &format!("{name}: trace"),
-        );
-        let back: Trace = serde_json::from_str(&text)
-            .unwrap_or_else(|e| panic!("{name}: trace does not parse back: {e}"));
-        if let Err(at) = same(&to_value(&trace), &to_value(&back)) {
-            panic!("{name}: trace does not round-trip: {at}");
+        check_trace_round_trip(&trace, name);
+        for (k, r) in trace.rounds.iter().enumerate() {
+            for (i, p) in r.predicted_poses.iter().enumerate() {
+                assert_eq!(
+                    p.is_none(),
+                    r.absent.contains(&i),
+                    "{name}: round {k}: obstacle {i} is absent iff it has no prediction"
+                );
+                assert!(
+                    p.is_none_or(|p| p.iter().all(|x| x.is_finite())),
+                    "{name}: round {k}: prediction {p:?}"
+                );
+            }
         }
         if trace.rounds.is_empty() {
             continue; // started at the goal: nothing to replay
@@ -251,17 +271,109 @@ fn simulate(scenario: &Scenario, problem: DynamicProblem, len: usize) {
     }
 }
 
-/// Fails on a `null` anywhere but in the two fields that are optional (`optimum_ratio`,
-/// checked separately, and `regions`), which is how serde_json writes NaN and infinity.
+/// A run's report: bounded rounds, every figure finite, our own controller within the
+/// contract.
+fn check_report(report: &RunReport, name: &str) {
+    assert!(
+        report.rounds as f64 <= MAX_ROUNDS + 1.0,
+        "{name}: {} rounds",
+        report.rounds
+    );
+    assert_ne!(
+        report.outcome,
+        Outcome::ContractViolation,
+        "{name}: our controller broke the contract: {:?}",
+        report.violation
+    );
+    // Optional figures: `None` and NaN both serialise as null, so check the values.
+    for (field, x) in [
+        ("optimum_ratio", report.optimum_ratio),
+        ("min_clearance", report.min_clearance),
+        ("ratio", report.ratio),
+        ("plan_micros_median", report.plan_micros_median),
+        ("round_micros_median", report.round_micros_median),
+    ] {
+        assert!(x.is_none_or(f64::is_finite), "{name}: {field} {x:?}");
+    }
+    assert!(
+        report.collisions == 0 || report.min_clearance.is_some(),
+        "{name}: collisions without a clearance"
+    );
+    assert_eq!(report.ratio.is_some(), report.reached, "{name}: R iff arrived");
+    let report_json = serde_json::to_value(report).expect("a report serialises");
+    assert_finite(&report_json, &format!("{name}: report"));
+}
+
+/// The trace is finite and reads back as itself.
+fn check_trace_round_trip(trace: &Trace, name: &str) {
+    let text = serde_json::to_string(trace).expect("a trace serialises");
+    assert_finite(
+        &serde_json::from_str(&text).expect("serde_json reads its own output"),
+        &format!("{name}: trace"),
+    );
+    let back: Trace = serde_json::from_str(&text)
+        .unwrap_or_else(|e| panic!("{name}: trace does not parse back: {e}"));
+    if let Err(at) = same(&to_value(trace), &to_value(&back)) {
+        panic!("{name}: trace does not round-trip: {at}");
+    }
+}
+
+/// Lattice cells along the workspace's longer side for the fuzzed reference: coarse, so that a
+/// search over [`MAX_ROUNDS`] rounds stays in the milliseconds.
+pub const REFERENCE_CELLS: f64 = 24.0;
+
+/// The space-time reference on the (shortened) problem: what it returns is judged collision
+/// free, never faster than the straight line, and executed within the contract; a trajectory
+/// the search itself rejects is a bug.
+fn reference(problem: &DynamicProblem) {
+    let ext = problem.workspace.max() - problem.workspace.min();
+    let settings = ppide_spacetime::Settings {
+        cell: Some(ext.x.max(ext.y) / REFERENCE_CELLS),
+        ..ppide_spacetime::Settings::default()
+    };
+    let (run, _) = ppide_spacetime::reference_run_with(problem, &settings, false);
+    check_report(&run.report, "spacetime");
+    if let Some(f) = &run.failure {
+        assert!(!f.contains("a bug"), "spacetime: {f}");
+        return;
+    }
+    let r = &run.report;
+    assert!(r.reached, "spacetime: planned but did not arrive: {r:?}");
+    assert_eq!(r.collisions, 0, "spacetime: the judge found collisions: {r:?}");
+    let straight = problem.start.distance(problem.goal) / problem.speed;
+    assert!(
+        r.travel_time >= straight * (1.0 - 1e-9),
+        "spacetime: arrived in {} s, faster than the straight line's {straight} s",
+        r.travel_time
+    );
+}
+
+/// Fails on a `null` anywhere but in the fields that are optional (checked on the values by
+/// [`check_report`] and [`simulate`]), which is how serde_json writes NaN and infinity.
 fn assert_finite(value: &Value, what: &str) {
+    const OPTIONAL: [&str; 7] = [
+        "optimum_ratio",
+        "regions",
+        "min_clearance",
+        "ratio",
+        "plan_micros_median",
+        "round_micros_median",
+        "predicted_poses",
+    ];
     fn walk(v: &Value, key: &str, at: &mut Vec<String>, what: &str) {
         match v {
-            Value::Null if ["optimum_ratio", "regions", "min_clearance"].contains(&key) => {}
+            Value::Null if OPTIONAL.contains(&key) => {}
             Value::Null => panic!("{what}: null (NaN or infinity) at {}", at.join(".")),
             Value::Array(items) => {
                 for (i, item) in items.iter().enumerate() {
                     at.push(i.to_string());
-                    walk(item, "", at, what);
+                    // An absent obstacle's prediction is null; the entries are checked apart.
+                    let inner = if key == "predicted_poses" && item.is_null() {
+                        key
+                    } else {
+                        ""
+                    };
+                    walk(item, inner, at, what);
                     at.pop();
                 }
             }

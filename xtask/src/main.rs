@@ -14,9 +14,13 @@
 //!   debug build).
 //! - `cargo xtask browser-test`: open the default replay in headless Chromium and check from
 //!   the page that it plays (CI installs Chromium first).
-//! - `cargo xtask proptest [--cases N]`: the property tests of reach, the planners and the timed
-//!   safety mode with many cases (default 20000; try `--cases 200` for the safety mode alone:
-//!   each case is a whole dynamic run), in release mode.
+//! - `cargo xtask proptest [--cases N] [--run-cases M] [--seed S]`: random exploration of every
+//!   property test, in release mode, from a fresh seed (printed; `--seed` repeats a run): the
+//!   static properties (reach, the planners, exact numbers, grid A*) with N cases each (default
+//!   20000), the ones whose every case is a whole dynamic run (the safety properties of the
+//!   loop, the space-time reference) with M (default 500). `cargo test` runs the same
+//!   properties from the fixed seed in .cargo/config.toml, so it gives the same result every
+//!   time.
 //! - `cargo xtask static-stats [--sims N] [--seed S]`: the paper's search against the exact
 //!   optimum on random static scenes of 10/50 and 50/250: mean R, how often the paper's
 //!   algorithm needed repairs or fell back. Run it with `--release` semantics (it builds itself
@@ -40,12 +44,19 @@ enum Task {
     Pedestrians(Mode),
     /// Open the default replay in headless Chromium and check from the page that it plays.
     BrowserTest,
-    /// The property tests of reach, the planners and the timed safety mode with many cases, in
-    /// release mode.
+    /// Random exploration of every property test with many cases, in release mode, from a
+    /// fresh seed (printed).
     Proptest {
-        /// Cases per property (try 200 for the safety mode alone: each case is a whole run).
+        /// Cases per static property (reach, the planners, exact numbers, grid A*).
         #[arg(long, default_value_t = 20000)]
         cases: u32,
+        /// Cases per property whose every case is a whole dynamic run (the loop's safety, the
+        /// space-time reference).
+        #[arg(long, default_value_t = 500)]
+        run_cases: u32,
+        /// The seed to draw from (default: a fresh one, from the clock).
+        #[arg(long)]
+        seed: Option<u64>,
     },
     /// The paper's search against the exact optimum on random static scenes.
     StaticStats {
@@ -100,38 +111,65 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Task::Proptest { cases } => proptest(cases),
+        Task::Proptest {
+            cases,
+            run_cases,
+            seed,
+        } => proptest(cases, run_cases, seed),
         Task::StaticStats { sims, seed } => static_stats(sims, seed),
         Task::Fuzz { seconds, target } => fuzz(seconds, target.as_deref()),
     }
 }
 
-fn proptest(cases: u32) -> ExitCode {
-    eprintln!("xtask: property tests with PROPTEST_CASES={cases}");
-    let status = Command::new(env!("CARGO"))
-        .args([
-            "test",
-            "--release",
-            "-p",
-            "ppide-geometry",
-            "-p",
-            "ppide-search",
-            "-p",
-            "ppide-planner",
-            "--test",
-            "props",
-            "--test",
-            "safety",
-        ])
-        .env("PROPTEST_CASES", cases.to_string())
-        .status();
-    match status {
-        Ok(s) if s.success() => ExitCode::SUCCESS,
-        Ok(_) => ExitCode::FAILURE,
-        Err(e) => {
-            eprintln!("xtask: cannot run cargo: {e}");
-            ExitCode::FAILURE
+/// The property tests with cheap cases: (package, test target) pairs; `--lib` for a crate's
+/// own unit tests.
+const STATIC_PROPERTIES: [(&str, &str); 4] = [
+    ("ppide-geometry", "--test=props"),
+    ("ppide-search", "--test=props"),
+    ("ppide-scene", "--test=exact_numbers"),
+    ("ppide-astar", "--lib"),
+];
+
+/// The property tests whose every case is a whole dynamic run.
+const RUN_PROPERTIES: [(&str, &str); 2] = [
+    ("ppide-planner", "--test=safety"),
+    ("ppide-spacetime", "--test=planning"),
+];
+
+fn proptest(cases: u32, run_cases: u32, seed: Option<u64>) -> ExitCode {
+    let seed = seed.unwrap_or_else(|| {
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(1, |d| d.as_nanos() as u64)
+    });
+    eprintln!("xtask: property tests from seed {seed} (repeat with --seed {seed})");
+    let mut failed = false;
+    let runs = STATIC_PROPERTIES
+        .iter()
+        .map(|t| (t, cases))
+        .chain(RUN_PROPERTIES.iter().map(|t| (t, run_cases)));
+    for ((package, target), n) in runs {
+        let args = ["test", "--release", "-p", package, target];
+        eprintln!("xtask: PROPTEST_CASES={n} cargo {}", args.join(" "));
+        let status = Command::new(env!("CARGO"))
+            .args(args)
+            .env("PROPTEST_CASES", n.to_string())
+            .env("PROPTEST_RNG_SEED", seed.to_string())
+            .status();
+        match status {
+            Ok(s) if s.success() => {}
+            Ok(_) => failed = true,
+            Err(e) => {
+                eprintln!("xtask: cannot run cargo: {e}");
+                return ExitCode::FAILURE;
+            }
         }
+    }
+    if failed {
+        eprintln!("xtask: a property failed (seed {seed})");
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
     }
 }
 

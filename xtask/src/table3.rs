@@ -2,7 +2,7 @@
 
 use crate::paper::TABLE3;
 use ppide_astar::GridAstar;
-use ppide_planner::bench::{SETUP, Setup, Summary, batch, summarize};
+use ppide_planner::bench::{SETUP, Setup, Summary, batch, shown, summarize};
 use ppide_planner::{Forecast, Safety, SimConfig};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_spacetime::{Comparison, SeededReference, compare, reference_batch};
@@ -98,7 +98,7 @@ fn pct(x: f64) -> String {
 /// planner's runs measured against the space-time reference's on the same scenes.
 fn outcome_row(s: &Summary, vs: &Comparison) -> String {
     format!(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.3} | {} | {:.4} | {:.4} | {:.1} | {:.4} | {} |",
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
         s.planner,
         s.predictor,
         s.safety,
@@ -108,12 +108,12 @@ fn outcome_row(s: &Summary, vs: &Comparison) -> String {
         pct(s.success_rate),
         pct(s.collision_free_rate),
         s.collisions,
-        s.min_clearance,
+        shown(s.min_clearance, 3),
         s.unsafe_rounds,
-        s.mean_ratio,
-        s.mean_optimum_ratio,
-        s.mean_travel_time,
-        vs.mean_time_ratio,
+        shown(s.mean_ratio, 4),
+        shown(s.mean_optimum_ratio, 4),
+        shown(s.mean_travel_time, 1),
+        shown(vs.mean_time_ratio, 4),
         vs.collisions_avoidable
     )
 }
@@ -186,11 +186,7 @@ fn rows(sims: u64, n: usize, v: usize, rows: &[Row], progress: &dyn Fn(&str)) ->
             clock.elapsed().as_secs_f64()
         ));
         for runs in &results {
-            let ratios = runs
-                .iter()
-                .filter(|r| r.report.reached)
-                .map(|r| r.report.ratio)
-                .collect();
+            let ratios = runs.iter().filter_map(|r| r.report.ratio).collect();
             out.push(Outcome {
                 summary: summarize(runs),
                 ratios,
@@ -243,16 +239,16 @@ pub fn smoke_markdown() -> String {
 /// The compute-time row of a summary (not checked: it differs between runs).
 fn timing_row(n: usize, s: &Summary) -> String {
     format!(
-        "| {n} | {} | {} | {} | {} | {} | {:.3} | {:.1} | {:.1} | {:.3} |",
+        "| {n} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
         s.planner,
         s.predictor,
         s.safety,
         s.radius,
         s.sensor_noise,
-        s.mean_plan_micros / 1000.0,
-        s.median_round_plan_micros,
-        s.median_round_micros,
-        s.mean_predict_micros / 1000.0
+        shown(s.mean_plan_micros.map(|x| x / 1000.0), 3),
+        shown(s.median_round_plan_micros, 1),
+        shown(s.median_round_micros, 1),
+        shown(s.mean_predict_micros.map(|x| x / 1000.0), 3)
     )
 }
 
@@ -368,12 +364,12 @@ fn margin_markdown(progress: &dyn Fn(&str)) -> String {
                     let s = summarize(runs);
                     let _ = writeln!(
                         out,
-                        "| {n} | {} | {} | {m} | {} | {} | {:.1} |",
+                        "| {n} | {} | {} | {m} | {} | {} | {} |",
                         s.planner,
                         s.predictor,
                         pct(s.collision_free_rate),
                         s.collisions,
-                        s.mean_travel_time
+                        shown(s.mean_travel_time, 1)
                     );
                 }
                 progress(&format!(
@@ -433,10 +429,10 @@ fn sweep_markdown(progress: &dyn Fn(&str)) -> (String, String) {
                 .and_then(|r| r.first().map(|runs| summarize(runs)));
                 let cell = summary.as_ref().map_or("n/a".to_string(), |s| {
                     format!(
-                        "{} / {} / {:.3}",
+                        "{} / {} / {}",
                         pct(s.success_rate),
                         pct(s.collision_free_rate),
-                        s.mean_ratio
+                        shown(s.mean_ratio, 3)
                     )
                 });
                 if let Some(s) = &summary {

@@ -5,7 +5,7 @@ use crate::plan::{display_name, load, write_file};
 use crate::predict::parse_predictor;
 use clap::{Args, ValueEnum};
 use ppide_astar::GridAstar;
-use ppide_planner::bench::{BatchRun, SETUP, Setup, batch, summarize};
+use ppide_planner::bench::{BatchRun, SETUP, Setup, batch, shown, summarize};
 use ppide_planner::{Forecast, Safety, SimConfig, run};
 use ppide_predict::Settings;
 use ppide_search::PaperSearch;
@@ -494,20 +494,20 @@ fn print_summaries(args: &BenchArgs, results: &[Vec<BatchRun>]) -> Result<(), Fa
     for runs in results {
         let s = summarize(runs);
         out!(
-            "{:<9} {:<7} {:<9} {:>7.1}% {:>8.1}% {:>10} {:>9.3} {:>7} {:>7.4} {:>7.4} {:>9.1} {:>10.1} {:>10.1}",
+            "{:<9} {:<7} {:<9} {:>7.1}% {:>8.1}% {:>10} {:>9} {:>7} {:>7} {:>7} {:>9} {:>10} {:>10}",
             s.planner,
             s.predictor,
             s.safety,
             100.0 * s.success_rate,
             100.0 * s.collision_free_rate,
             s.collisions,
-            s.min_clearance,
+            shown(s.min_clearance, 3),
             s.unsafe_rounds,
-            s.mean_ratio,
-            s.mean_optimum_ratio,
-            s.mean_travel_time,
-            s.median_round_plan_micros,
-            s.median_round_micros
+            shown(s.mean_ratio, 4),
+            shown(s.mean_optimum_ratio, 4),
+            shown(s.mean_travel_time, 1),
+            shown(s.median_round_plan_micros, 1),
+            shown(s.median_round_micros, 1)
         );
     }
     Ok(())
@@ -607,10 +607,10 @@ fn print_yardstick(
     micros.sort_by(f64::total_cmp);
     out!(
         "reference (spacetime, margin 0): a collision-free trajectory in {found} of {} runs; \
-         plan time median {:.1} ms, max {:.1} ms",
+         plan time median {} ms, max {} ms",
         refs.len(),
-        ppide_planner::median(&micros) / 1e3,
-        micros.last().copied().unwrap_or(0.0) / 1e3
+        shown(ppide_planner::median(&micros).map(|m| m / 1e3), 1),
+        shown(micros.last().map(|m| m / 1e3), 1)
     );
     for r in refs.iter().filter(|r| !r.run.avoidable()) {
         out!(
@@ -634,13 +634,13 @@ fn print_yardstick(
         let c = ppide_spacetime::compare(runs, refs);
         let s = summarize(runs);
         out!(
-            "{:<9} {:<7} {:<9} {:>8} {:>14.4} {:>12.4} {:>20} {:>16}",
+            "{:<9} {:<7} {:<9} {:>8} {:>14} {:>12} {:>20} {:>16}",
             s.planner,
             s.predictor,
             s.safety,
             c.compared,
-            c.mean_time_ratio,
-            c.median_time_ratio,
+            shown(c.mean_time_ratio, 4),
+            shown(c.median_time_ratio, 4),
             c.collisions_avoidable,
             c.collisions_other
         );

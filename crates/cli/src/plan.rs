@@ -3,6 +3,7 @@
 use crate::Failure;
 use clap::{Args, ValueEnum};
 use ppide_geometry::{DVec2, World, ratio};
+use ppide_planner::bench::shown;
 use ppide_scene::{GenParams, Problem, Scenario, generate};
 use ppide_search::{PaperSearch, Plan, PlanError, Planner, Visgraph};
 use serde::Serialize;
@@ -149,6 +150,7 @@ struct PlanOutput {
     path: Vec<[f64; 2]>,
     repairs: u32,
     fallback: bool,
+    self_check_failed: bool,
     micros: f64,
 }
 
@@ -268,6 +270,7 @@ fn output(
         path: plan.path.iter().map(|v| [v.x, v.y]).collect(),
         repairs: plan.repairs,
         fallback: plan.fallback,
+        self_check_failed: plan.self_check_failed,
         micros,
     }
 }
@@ -409,13 +412,13 @@ fn default_dynamic(strip: &str, replay: &str) -> Result<(), Failure> {
     )?;
     out!("");
     out!(
-        "dynamic default (the same obstacles moving; PPIDE, BP, timed safety): reached {}, {} rounds, {:.1} s, R = {:.4}, {} collisions, min clearance {:.2} m",
+        "dynamic default (the same obstacles moving; PPIDE, BP, timed safety): reached {}, {} rounds, {:.1} s, R = {}, {} collisions, min clearance {} m",
         report.reached,
         report.rounds,
         report.travel_time,
-        report.ratio,
+        shown(report.ratio, 4),
         report.collisions,
-        report.min_clearance.unwrap_or(f64::INFINITY)
+        shown(report.min_clearance, 2)
     );
     Ok(())
 }

@@ -377,7 +377,10 @@ fn seed_name(f: &Family, i: usize) -> String {
     }
 }
 
-fn report(fams: &[Family]) {
+/// Prints the report; returns the oracle's violations over every means (each means claims to
+/// cover the δ-offset, so any is a bug).
+fn report(fams: &[Family]) -> usize {
+    let mut violations = 0;
     println!("## sizes, endpoints, paths, oracle (no clock)\n");
     for &delta in &DELTAS {
         println!(
@@ -409,6 +412,7 @@ fn report(fams: &[Family]) {
             );
             for (mi, m) in MEANS.iter().enumerate() {
                 let g = Grown::measure(f, *m, delta);
+                violations += g.bad;
                 let worlds: Vec<(&World, &Problem)> = kept
                     .iter()
                     .zip(&kept_seeds)
@@ -439,6 +443,7 @@ fn report(fams: &[Family]) {
         }
     }
     report_rounding(fams);
+    violations
 }
 
 /// One means' grown obstacles over a family at one δ: sizes, and the oracle's verdict.
@@ -648,7 +653,11 @@ fn main() {
         once(&fams, &spec);
         return;
     }
-    report(&fams);
+    let violations = report(&fams);
+    assert_eq!(
+        violations, 0,
+        "the sampling oracle found {violations} points within δ that no grown shape covers"
+    );
     if std::env::var_os("INFLATE_REPORT_ONLY").is_some() {
         return;
     }

@@ -177,12 +177,17 @@ proptest! {
     #[test]
     fn inflation_covers_every_point_within_delta_and_little_more(
         world in grid_world(4),
-        delta in 0.05f64..2.0,
+        delta in 0.05f64..8.0,
         samples in proptest::collection::vec(continuous_point(), 200),
     ) {
         let sides = ppide_geometry::sides_for(delta) as f64;
         let excess = 1.0 / (std::f64::consts::PI / sides).cos();
-        prop_assert!(delta * (excess - 1.0) <= ppide_geometry::INFLATE_TOLERANCE * 1.000001 || sides == 32.0);
+        // The documented bound: within INFLATE_TOLERANCE, except where the most sides still
+        // leave more (past about 2 m), and there no more than those sides leave.
+        let most = ppide_geometry::INFLATE_SIDES.1 as f64;
+        let capped = delta * (1.0 / (std::f64::consts::PI / most).cos() - 1.0);
+        let bound = ppide_geometry::INFLATE_TOLERANCE.max(capped);
+        prop_assert!(delta * (excess - 1.0) <= bound * 1.000001, "δ = {delta}, {sides} sides");
         for o in world.obstacles() {
             let grown = ppide_geometry::inflate(o, delta);
             for &x in &samples {

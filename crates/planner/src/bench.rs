@@ -88,7 +88,8 @@ pub fn batch(
         .collect())
 }
 
-/// A batch summarised as in the paper's Table 3 and beyond.
+/// A batch summarised as in the paper's Table 3 and beyond. A figure over no runs (a mean over
+/// no arrival, a clearance with no obstacle ever present) is `None`, printed "n/a".
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
     /// The planner's name.
@@ -112,42 +113,49 @@ pub struct Summary {
     /// Collisions over all runs.
     pub collisions: usize,
     /// The smallest clearance over all runs, m.
-    pub min_clearance: f64,
+    pub min_clearance: Option<f64>,
     /// Rounds in which no candidate was predicted safe, over all runs.
     pub unsafe_rounds: usize,
+    /// Rounds whose static plan failed the planner's own check, over all runs (should be 0).
+    pub self_check_failures: usize,
     /// Mean R over the runs that reached the goal.
-    pub mean_ratio: f64,
-    /// Mean R* (the exact optimum at t = 0) over the same runs.
-    pub mean_optimum_ratio: f64,
+    pub mean_ratio: Option<f64>,
+    /// Mean R* (the exact optimum at t = 0) over the runs that reached the goal and have one.
+    pub mean_optimum_ratio: Option<f64>,
     /// Mean travel time over the runs that reached the goal, simulated s.
-    pub mean_travel_time: f64,
+    pub mean_travel_time: Option<f64>,
     /// Mean planning compute time per run, µs.
-    pub mean_plan_micros: f64,
+    pub mean_plan_micros: Option<f64>,
     /// Median planning compute time per run, µs.
-    pub median_plan_micros: f64,
+    pub median_plan_micros: Option<f64>,
     /// Median over runs of the per-round median planning time, µs.
-    pub median_round_plan_micros: f64,
+    pub median_round_plan_micros: Option<f64>,
     /// Median over runs of the per-round median of planning plus the safety check, µs.
-    pub median_round_micros: f64,
+    pub median_round_micros: Option<f64>,
     /// Mean prediction compute time per run, µs.
-    pub mean_predict_micros: f64,
+    pub mean_predict_micros: Option<f64>,
+}
+
+/// The mean of some values (`None` for none).
+pub fn mean(values: impl IntoIterator<Item = f64>) -> Option<f64> {
+    let (sum, n) = values
+        .into_iter()
+        .fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    (n > 0).then(|| sum / n as f64)
+}
+
+/// Some values, sorted (for [`median`]).
+fn sorted(values: impl IntoIterator<Item = f64>) -> Vec<f64> {
+    let mut v: Vec<f64> = values.into_iter().collect();
+    v.sort_by(f64::total_cmp);
+    v
 }
 
 /// Summarises one configuration's runs.
 pub fn summarize(runs: &[BatchRun]) -> Summary {
-    let n = runs.len().max(1) as f64;
-    let ok: Vec<&RunReport> = runs
-        .iter()
-        .map(|r| &r.report)
-        .filter(|r| r.reached)
-        .collect();
-    let m = ok.len().max(1) as f64;
-    let sorted = |f: fn(&RunReport) -> f64| {
-        let mut v: Vec<f64> = runs.iter().map(|r| f(&r.report)).collect();
-        v.sort_by(f64::total_cmp);
-        v
-    };
-    let plan = sorted(|r| r.plan_micros);
+    let all = || runs.iter().map(|r| &r.report);
+    let ok = || all().filter(|r| r.reached);
+    let share = |k: usize| k as f64 / runs.len().max(1) as f64;
     let first = runs.first().map(|r| &r.report);
     Summary {
         planner: first.map_or(String::new(), |r| r.planner.clone()),
@@ -157,21 +165,43 @@ pub fn summarize(runs: &[BatchRun]) -> Summary {
         margin: first.map_or(0.0, |r| r.margin),
         sensor_noise: first.map_or(0.0, |r| r.sensor_noise),
         runs: runs.len(),
-        success_rate: ok.len() as f64 / n,
-        collision_free_rate: runs.iter().filter(|r| r.report.collisions == 0).count() as f64 / n,
-        collisions: runs.iter().map(|r| r.report.collisions).sum(),
-        min_clearance: runs
-            .iter()
-            .filter_map(|r| r.report.min_clearance)
-            .fold(f64::INFINITY, f64::min),
-        unsafe_rounds: runs.iter().map(|r| r.report.unsafe_rounds).sum(),
-        mean_ratio: ok.iter().map(|r| r.ratio).sum::<f64>() / m,
-        mean_optimum_ratio: ok.iter().filter_map(|r| r.optimum_ratio).sum::<f64>() / m,
-        mean_travel_time: ok.iter().map(|r| r.travel_time).sum::<f64>() / m,
-        mean_plan_micros: plan.iter().sum::<f64>() / n,
-        median_plan_micros: median(&plan),
-        median_round_plan_micros: median(&sorted(|r| r.plan_micros_median)),
-        median_round_micros: median(&sorted(|r| r.round_micros_median)),
-        mean_predict_micros: runs.iter().map(|r| r.report.predict_micros).sum::<f64>() / n,
+        success_rate: share(ok().count()),
+        collision_free_rate: share(all().filter(|r| r.collisions == 0).count()),
+        collisions: all().map(|r| r.collisions).sum(),
+        min_clearance: all().filter_map(|r| r.min_clearance).reduce(f64::min),
+        unsafe_rounds: all().map(|r| r.unsafe_rounds).sum(),
+        self_check_failures: all().map(|r| r.self_check_failures).sum(),
+        mean_ratio: mean(ok().filter_map(|r| r.ratio)),
+        mean_optimum_ratio: mean(ok().filter_map(|r| r.optimum_ratio)),
+        mean_travel_time: mean(ok().map(|r| r.travel_time)),
+        mean_plan_micros: mean(all().map(|r| r.plan_micros)),
+        median_plan_micros: median(&sorted(all().map(|r| r.plan_micros))),
+        median_round_plan_micros: median(&sorted(all().filter_map(|r| r.plan_micros_median))),
+        median_round_micros: median(&sorted(all().filter_map(|r| r.round_micros_median))),
+        mean_predict_micros: mean(all().map(|r| r.predict_micros)),
+    }
+}
+
+/// A figure for a table: `x` to `digits` decimals, or "n/a" when there is none (a mean over no
+/// runs, a clearance with no obstacle ever present).
+pub fn shown(x: Option<f64>, digits: usize) -> String {
+    x.map_or_else(|| "n/a".to_string(), |x| format!("{x:.digits$}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn figures_over_no_runs_are_absent_and_shown_as_n_a() {
+        assert_eq!(mean([]), None);
+        assert_eq!(mean([1.0, 2.0]), Some(1.5));
+        assert_eq!(shown(None, 3), "n/a");
+        assert_eq!(shown(Some(1.23456), 2), "1.23");
+        let s = summarize(&[]);
+        assert_eq!(
+            (s.mean_ratio, s.min_clearance, s.median_round_micros),
+            (None, None, None)
+        );
     }
 }

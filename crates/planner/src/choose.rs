@@ -272,14 +272,15 @@ fn with_escape(motion: &TimedPath, escape: Option<TimedPath>) -> TimedPath {
 /// predicted contact it could have postponed.
 ///
 /// Returns the chosen candidate's index, its verdict, and its motion followed by the best
-/// escape found from its end (for the next round's "rest of last round's choice").
+/// escape found from its end (for the next round's "rest of last round's choice"); `None` when
+/// there is no candidate at all.
 pub fn choose(
     candidates: &[Candidate],
     futures: &[MovingObstacle],
     reach: &[Reach],
     needs: &Needs,
     lookout: &Lookout,
-) -> (usize, Verdict, TimedPath) {
+) -> Option<(usize, Verdict, TimedPath)> {
     let mut order: Vec<usize> = (0..candidates.len()).collect();
     order.sort_by(|&a, &b| candidates[a].remaining.total_cmp(&candidates[b].remaining));
     let mut best_safe: Option<(usize, Verdict, f64, Option<TimedPath>)> = None;
@@ -301,30 +302,16 @@ pub fn choose(
         }
         let (lasting, way_out) = escape(end, until, futures, reach, needs, lookout, &mut budget);
         if lasting >= lookout.until {
-            return (i, v, with_escape(&c.motion, way_out));
+            return Some((i, v, with_escape(&c.motion, way_out)));
         }
         if best_safe.as_ref().is_none_or(|b| lasting > b.2) {
             best_safe = Some((i, v, lasting, way_out));
         }
     }
     if let Some((i, v, _, way_out)) = best_safe {
-        return (i, v, with_escape(&candidates[i].motion, way_out));
+        return Some((i, v, with_escape(&candidates[i].motion, way_out)));
     }
-    match best_unsafe {
-        Some((i, v)) => (i, v, candidates[i].motion.clone()),
-        None => {
-            let v = Verdict {
-                safe_until: f64::NEG_INFINITY,
-                min_clearance: f64::NEG_INFINITY,
-            };
-            let motion = candidates.first().map(|c| c.motion.clone());
-            (
-                0,
-                v,
-                motion.unwrap_or_else(|| TimedPath::wait(DVec2::ZERO, 0.0, 0.0)),
-            )
-        }
-    }
+    best_unsafe.map(|(i, v)| (i, v, candidates[i].motion.clone()))
 }
 
 #[cfg(test)]
@@ -424,7 +411,7 @@ mod tests {
             round: 1.0,
             by_lead: Vec::new(),
         };
-        let (i, verdict, plan_b) = choose(&[c], &[], &[], &needs, &lookout);
+        let (i, verdict, plan_b) = choose(&[c], &[], &[], &needs, &lookout).unwrap();
         assert_eq!(i, 0);
         assert!(verdict.safe(2.0));
         assert_eq!(plan_b.end(), (6.0, v(3., 1.)));

@@ -3,7 +3,7 @@
 //! radius plus the margin (configuration space: the robot's centre is then a point).
 
 use crate::swept;
-use ppide_geometry::{DVec2, Obstacle, World, inflate};
+use ppide_geometry::{DVec2, INFLATE_TOLERANCE, Obstacle, World, inflate};
 use ppide_motion::{MovingObstacle, Pose};
 use ppide_trace::Safety;
 
@@ -38,6 +38,9 @@ enum Region {
     Predicted,
     /// Its sensed pose now.
     Sensed,
+    /// Its sensed pose now, grown by less: by as much as leaves the robot and the goal free
+    /// (the robot may stand closer than the full growth, after an evasive move or a wait).
+    Shrunk,
     /// Nothing: left to the timed check.
     Dropped,
 }
@@ -59,10 +62,31 @@ fn region_kinds(safety: Safety, delta: f64, horizon: usize) -> Vec<(Region, bool
             kinds.push((Region::Predicted, true));
             if safety == Safety::Timed {
                 kinds.push((Region::Sensed, true));
+                kinds.push((Region::Shrunk, true));
                 kinds.push((Region::Dropped, false));
             }
             kinds
         }
+    }
+}
+
+/// How much less than the distance to the nearest of `free` a shrunk region is grown, m: the
+/// grown polygon sticks out up to [`INFLATE_TOLERANCE`] beyond the true offset, and the point
+/// must stay strictly outside it.
+const SHRUNK_GAP: f64 = 2.0 * INFLATE_TOLERANCE;
+
+/// The sensed shape grown by the most (up to `delta`) that leaves every point of `free` outside:
+/// the distance to the nearest, less [`SHRUNK_GAP`]; ungrown when that leaves nothing.
+fn shrunk(shape: Obstacle, delta: f64, free: [DVec2; 2]) -> Vec<Obstacle> {
+    let room = free
+        .iter()
+        .map(|&x| shape.signed_distance(x))
+        .fold(f64::INFINITY, f64::min);
+    let grow = delta.min(room - SHRUNK_GAP);
+    if grow > 0.0 {
+        inflate(&shape, grow)
+    } else {
+        vec![shape]
     }
 }
 
@@ -74,8 +98,10 @@ fn region(
     now: Pose,
     ahead: &[Pose],
     delta: f64,
+    free: [DVec2; 2],
 ) -> Vec<Obstacle> {
     let shape = match kind {
+        Region::Shrunk => return shrunk(o.at_pose(now), delta, free),
         Region::Horizon => {
             let mut through = vec![now];
             through.extend_from_slice(ahead);
@@ -93,8 +119,8 @@ fn region(
     }
 }
 
-/// Builds the planning world from the obstacles `present` now, obstacle `i` grown by
-/// `delta[i]`: for each obstacle the largest
+/// Builds the planning world from the obstacles there now (those with a prediction), obstacle
+/// `i` grown by `delta[i]`: for each obstacle the largest
 /// region option that leaves the
 /// robot's position and the goal free. In swept and timed modes an obstacle whose every region
 /// holds the robot is left out: the safety check, not the plan, keeps the robot clear of it.
@@ -103,8 +129,7 @@ pub fn planning_world(
     problem: &ppide_scene::DynamicProblem,
     safety: Safety,
     sensed: &[Pose],
-    present: &[bool],
-    predicted: &[Vec<Pose>],
+    predicted: &[Option<Vec<Pose>>],
     pos: DVec2,
     delta: &[f64],
 ) -> PlanningWorld {
@@ -116,13 +141,13 @@ pub fn planning_world(
         .zip(sensed.iter().zip(predicted))
         .enumerate()
     {
-        if !present[i] {
+        let Some(ahead) = ahead else {
             continue;
-        }
+        };
         let kinds = region_kinds(safety, delta[i], ahead.len());
         let mut chosen = Vec::new();
         for (k, &(kind, grow)) in kinds.iter().enumerate() {
-            chosen = region(o, kind, grow, *now, ahead, delta[i]);
+            chosen = region(o, kind, grow, *now, ahead, delta[i], [pos, problem.goal]);
             let last = k + 1 == kinds.len();
             if last || (leaves_free(&chosen, pos) && leaves_free(&chosen, problem.goal)) {
                 fallbacks += usize::from(k > 0);

@@ -111,18 +111,22 @@ impl Forecaster {
         &series[series.len().saturating_sub(MAX_SENSED)..]
     }
 
-    /// The predicted poses 1, 2, ..., `steps` rounds ahead (at `t + k round`), per obstacle.
+    /// The predicted poses 1, 2, ..., `steps` rounds ahead (at `t + k round`), per obstacle;
+    /// `None` for an obstacle that is not there now (the robot cannot know when it will be).
     pub fn predict(
         &mut self,
         obstacles: &[MovingObstacle],
         t: f64,
         round: f64,
         steps: usize,
-    ) -> Vec<Vec<Pose>> {
+    ) -> Vec<Option<Vec<Pose>>> {
         match self.forecast {
             Forecast::Oracle => obstacles
                 .iter()
-                .map(|o| (1..=steps).map(|k| o.pose(t + k as f64 * round)).collect())
+                .map(|o| {
+                    o.present_at(t)
+                        .then(|| (1..=steps).map(|k| o.pose(t + k as f64 * round)).collect())
+                })
                 .collect(),
             Forecast::Predictor(..) => self
                 .history
@@ -130,25 +134,20 @@ impl Forecaster {
                 .zip(self.predictors.iter_mut())
                 .map(|(h, ps)| {
                     if h[0].is_empty() {
-                        // Absent (never sensed): a placeholder the caller leaves out.
-                        return vec![
-                            Pose {
-                                position: DVec2::ZERO,
-                                heading: 0.0
-                            };
-                            steps
-                        ];
+                        return None;
                     }
                     let [px, py, ph] = ps;
                     let x = predict_one(px.as_mut(), Self::recent(&h[0]), steps);
                     let y = predict_one(py.as_mut(), Self::recent(&h[1]), steps);
                     let a = predict_one(ph.as_mut(), Self::recent(&h[2]), steps);
-                    (0..steps)
-                        .map(|k| Pose {
-                            position: DVec2::new(x[k], y[k]),
-                            heading: a[k],
-                        })
-                        .collect()
+                    Some(
+                        (0..steps)
+                            .map(|k| Pose {
+                                position: DVec2::new(x[k], y[k]),
+                                heading: a[k],
+                            })
+                            .collect(),
+                    )
                 })
                 .collect(),
         }
@@ -160,9 +159,12 @@ impl Forecaster {
     /// [`PLAUSIBLE_SLACK`], the obstacle gets the constant-velocity prediction instead. A
     /// diverging fit (AR on a nearly singular history can predict 10⁸ m) would otherwise tell the
     /// safety check that the obstacle has left. Returns how many obstacles were replaced.
-    pub fn screen(&self, predicted: &mut [Vec<Pose>], reach: &[f64], round: f64) -> usize {
+    pub fn screen(&self, predicted: &mut [Option<Vec<Pose>>], reach: &[f64], round: f64) -> usize {
         let mut replaced = 0;
-        for (i, ahead) in predicted.iter_mut().enumerate() {
+        for (i, slot) in predicted.iter_mut().enumerate() {
+            let Some(ahead) = slot else {
+                continue;
+            };
             let h = &self.history[i];
             let n = h[0].len();
             if n < 2 {
@@ -207,7 +209,7 @@ impl Forecaster {
         &self,
         obstacles: &[MovingObstacle],
         sensed: &[Pose],
-        predicted: &[Vec<Pose>],
+        predicted: &[Option<Vec<Pose>>],
         t: f64,
         round: f64,
     ) -> Vec<MovingObstacle> {
@@ -217,13 +219,12 @@ impl Forecaster {
         obstacles
             .iter()
             .zip(sensed.iter().zip(predicted))
-            .enumerate()
-            .map(|(i, (o, (now, ahead)))| {
-                if self.history[i][0].is_empty() {
+            .map(|(o, (now, ahead))| {
+                let Some(ahead) = ahead else {
                     // Not there now, and the robot cannot know when it will be.
                     return MovingObstacle::new(o.base().clone(), Motion::new(Trajectory::Static))
                         .present_only(f64::NEG_INFINITY, f64::NEG_INFINITY);
-                }
+                };
                 let mut samples = vec![(t, now.position, now.heading)];
                 samples.extend(
                     ahead

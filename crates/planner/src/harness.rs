@@ -6,7 +6,7 @@ use crate::{Controller, Decision, TimedPath, median, optimum_ratio};
 use ppide_geometry::{DVec2, Obstacle};
 use ppide_motion::Pose;
 use ppide_scene::DynamicProblem;
-use ppide_trace::{RunReport, Trace, TraceRound};
+use ppide_trace::{Outcome, RunReport, Trace, TraceRound, Violation};
 
 fn arr(p: DVec2) -> [f64; 2] {
     [p.x, p.y]
@@ -20,23 +20,69 @@ fn pose3(p: &Pose) -> [f64; 3] {
     [p.position.x, p.position.y, p.heading]
 }
 
-/// The controller's motion, made safe to execute: it must start where and when the round
-/// does, never run backwards in time, and end by the round's end; anything else is replaced
-/// by standing still (a controller bug must not teleport the robot).
-fn executable(d: &Decision, t: f64, pos: DVec2, round: f64) -> TimedPath {
-    let s = d.motion.samples();
-    let ok = s[0] == (t, pos)
-        && s.windows(2).all(|w| w[1].0 >= w[0].0)
-        && d.motion.end().0 <= t + round * (1.0 + 1e-12);
-    if ok {
-        d.motion.clone()
-    } else {
-        TimedPath::wait(pos, t, t + round)
+/// Relative slack on the speed limit: a motion built at exactly v0 comes out a few ulps faster
+/// after interpolation and clamping into the workspace.
+pub const SPEED_SLACK: f64 = 1e-9;
+
+/// Absolute slack on a move, m: rounding in interpolated positions (a few ulps of coordinates
+/// up to 10⁹ m, `ppide_scene::limits`), so that a sample repeated with a rounded position is
+/// not a jump. Far below anything the judge or a picture could tell apart.
+pub const MOVE_SLACK: f64 = 1e-6;
+
+/// Checks a controller's motion against the harness's contract (the promises of
+/// [`Decision::motion`]): it starts where and when the round does, every sample is finite and
+/// inside the workspace, times never decrease, no move is faster than v0 (a move in zero time
+/// is a jump), and it ends by the round's end. A violation is a failed run, never a silent
+/// correction: a controller bug must neither teleport the robot nor be hidden.
+pub fn check_contract(
+    motion: &TimedPath,
+    round: usize,
+    t: f64,
+    pos: DVec2,
+    problem: &DynamicProblem,
+) -> Result<(), Violation> {
+    let s = motion.samples();
+    if s[0] != (t, pos) {
+        return Err(Violation::StartsElsewhere { round });
     }
+    for (k, &(time, p)) in s.iter().enumerate() {
+        if !(time.is_finite() && p.is_finite()) {
+            return Err(Violation::NotFinite { round, sample: k });
+        }
+        if !problem.workspace.contains(p) {
+            return Err(Violation::LeavesWorkspace { round, sample: k });
+        }
+    }
+    for (k, w) in s.windows(2).enumerate() {
+        let ((t0, a), (t1, b)) = (w[0], w[1]);
+        let sample = k + 1;
+        if t1 < t0 {
+            return Err(Violation::TimeRunsBackwards { round, sample });
+        }
+        let dt = t1 - t0;
+        let moved = a.distance(b);
+        if moved > problem.speed * dt * (1.0 + SPEED_SLACK) + MOVE_SLACK {
+            return Err(if dt == 0.0 {
+                Violation::Teleport { round, sample }
+            } else {
+                Violation::TooFast {
+                    round,
+                    sample,
+                    speed: moved / dt,
+                    limit: problem.speed,
+                }
+            });
+        }
+    }
+    if motion.end().0 > t + problem.round * (1.0 + SPEED_SLACK) {
+        return Err(Violation::EndsAfterRound { round });
+    }
+    Ok(())
 }
 
 fn empty_report(problem: &DynamicProblem, c: &dyn Controller) -> RunReport {
     let info = c.info();
+    let at_goal = problem.start == problem.goal;
     RunReport {
         planner: info.planner,
         predictor: info.predictor,
@@ -44,7 +90,13 @@ fn empty_report(problem: &DynamicProblem, c: &dyn Controller) -> RunReport {
         radius: problem.radius,
         margin: info.margin,
         sensor_noise: info.sensor_noise,
-        reached: problem.start == problem.goal,
+        reached: at_goal,
+        outcome: if at_goal {
+            Outcome::Reached
+        } else {
+            Outcome::TimeLimit
+        },
+        violation: None,
         collisions: 0,
         collisions_moving: 0,
         collisions_waiting: 0,
@@ -56,82 +108,116 @@ fn empty_report(problem: &DynamicProblem, c: &dyn Controller) -> RunReport {
         implausible_predictions: 0,
         travel_time: 0.0,
         length: 0.0,
-        ratio: 0.0,
+        ratio: None,
         optimum_ratio: optimum_ratio(problem),
         plan_micros: 0.0,
-        plan_micros_median: 0.0,
-        round_micros_median: 0.0,
+        plan_micros_median: None,
+        round_micros_median: None,
+        self_check_failures: 0,
         predict_micros: 0.0,
         collision_list: Vec::new(),
     }
 }
 
+/// A run in progress: the report so far and the per-round compute times.
+struct Tally {
+    report: RunReport,
+    plan_times: Vec<f64>,
+    round_times: Vec<f64>,
+}
+
+impl Tally {
+    /// Adds one executed round and its judgement.
+    fn add(&mut self, d: &Decision, motion: &TimedPath, verdict: &crate::judge::RoundJudgement) {
+        let r = &mut self.report;
+        r.waits += usize::from(motion.is_still() && !r.reached);
+        r.unsafe_rounds += usize::from(d.unsafe_round);
+        r.swept_fallbacks += d.swept_fallbacks;
+        r.implausible_predictions += d.implausible_predictions;
+        r.self_check_failures += usize::from(d.self_check_failed);
+        r.length += motion.length();
+        r.plan_micros += d.plan_micros;
+        r.predict_micros += d.predict_micros;
+        if verdict.min_clearance.is_finite() {
+            let m = r.min_clearance.unwrap_or(f64::INFINITY);
+            r.min_clearance = Some(m.min(verdict.min_clearance));
+        }
+        self.plan_times.push(d.plan_micros);
+        self.round_times.push(d.round_micros);
+        for c in &verdict.collisions {
+            r.collisions += 1;
+            if c.moving {
+                r.collisions_moving += 1;
+            } else {
+                r.collisions_waiting += 1;
+            }
+        }
+        r.collision_list.extend(verdict.collisions.iter().copied());
+    }
+
+    /// The report, once the run has ended at time `t`.
+    fn finish(mut self, problem: &DynamicProblem, t: f64) -> RunReport {
+        let r = &mut self.report;
+        r.travel_time = t;
+        r.ratio = r
+            .reached
+            .then(|| ppide_geometry::ratio(r.length, problem.start, problem.goal));
+        self.plan_times.sort_by(f64::total_cmp);
+        self.round_times.sort_by(f64::total_cmp);
+        r.plan_micros_median = median(&self.plan_times);
+        r.round_micros_median = median(&self.round_times);
+        self.report
+    }
+}
+
 /// Runs a controller through a problem; with `trace`, also returns every round.
+///
+/// Each round the controller's motion is checked against the contract ([`check_contract`]);
+/// a motion that breaks it is not executed, and the run ends there with the outcome
+/// `contract_violation` and the typed reason.
 pub fn run_with(
     problem: &DynamicProblem,
     controller: &mut dyn Controller,
     trace: bool,
 ) -> (RunReport, Option<Trace>) {
-    let round = problem.round;
-    let mut report = empty_report(problem, controller);
+    let mut tally = Tally {
+        report: empty_report(problem, controller),
+        plan_times: Vec::new(),
+        round_times: Vec::new(),
+    };
     let mut rounds = Vec::new();
-    let (mut plan_times, mut round_times) = (Vec::new(), Vec::new());
     let (mut t, mut pos) = (0.0, problem.start);
-    while !report.reached && t < problem.time_limit {
-        report.rounds += 1;
+    while !tally.report.reached && t < problem.time_limit {
+        let index = tally.report.rounds;
+        tally.report.rounds += 1;
         let d = controller.decide(problem, t, pos);
-        let motion = executable(&d, t, pos, round);
-        let verdict = judge(&problem.obstacles, &motion, problem.radius);
-        let arrival = motion.arrival(problem.goal);
-        let waited = motion.is_still();
-        report.reached = arrival.is_some();
-        report.waits += usize::from(waited && !report.reached);
-        report.unsafe_rounds += usize::from(d.unsafe_round);
-        report.swept_fallbacks += d.swept_fallbacks;
-        report.implausible_predictions += d.implausible_predictions;
-        report.length += motion.length();
-        report.plan_micros += d.plan_micros;
-        report.predict_micros += d.predict_micros;
-        if verdict.min_clearance.is_finite() {
-            let m = report.min_clearance.unwrap_or(f64::INFINITY);
-            report.min_clearance = Some(m.min(verdict.min_clearance));
-        }
-        plan_times.push(d.plan_micros);
-        round_times.push(d.round_micros);
-        for c in &verdict.collisions {
-            report.collisions += 1;
-            if c.moving {
-                report.collisions_moving += 1;
-            } else {
-                report.collisions_waiting += 1;
+        if let Err(v) = check_contract(&d.motion, index, t, pos, problem) {
+            tally.report.outcome = Outcome::ContractViolation;
+            tally.report.violation = Some(v);
+            if trace {
+                let still = TimedPath::wait(pos, t, t);
+                rounds.push(trace_round(problem, &d, &still, t, pos, Vec::new()));
             }
+            break;
         }
-        report
-            .collision_list
-            .extend(verdict.collisions.iter().copied());
+        let motion = &d.motion;
+        let verdict = judge(&problem.obstacles, motion, problem.radius);
+        let arrival = motion.arrival(problem.goal);
+        tally.report.reached = arrival.is_some();
+        tally.add(&d, motion, &verdict);
         if trace {
-            rounds.push(trace_round(
-                problem,
-                &d,
-                &motion,
-                t,
-                pos,
-                verdict.collisions,
-                waited,
-            ));
+            rounds.push(trace_round(problem, &d, motion, t, pos, verdict.collisions));
         }
         pos = motion.end().1;
-        t = arrival.unwrap_or(t + round);
-        if d.hopeless {
+        t = arrival.unwrap_or(t + problem.round);
+        if arrival.is_some() {
+            tally.report.outcome = Outcome::Reached;
+        } else if d.hopeless {
+            tally.report.outcome = Outcome::NoPath;
             break;
         }
     }
-    report.travel_time = t;
-    report.ratio = ppide_geometry::ratio(report.length, problem.start, problem.goal);
-    plan_times.sort_by(f64::total_cmp);
-    round_times.sort_by(f64::total_cmp);
-    report.plan_micros_median = median(&plan_times);
-    report.round_micros_median = median(&round_times);
+    let report = tally.finish(problem, t);
     let trace = trace.then(|| whole_trace(problem, &report, rounds, pos, t));
     (report, trace)
 }
@@ -143,13 +229,12 @@ fn trace_round(
     t: f64,
     pos: DVec2,
     collisions: Vec<ppide_trace::Collision>,
-    waited: bool,
 ) -> TraceRound {
     let predicted: Vec<Vec<[f64; 2]>> = problem
         .obstacles
         .iter()
         .zip(&d.record.predicted_poses)
-        .map(|(o, p)| verts(&o.at_pose(*p)))
+        .map(|(o, p)| p.map_or_else(Vec::new, |p| verts(&o.at_pose(p))))
         .collect();
     TraceRound {
         t,
@@ -159,7 +244,12 @@ fn trace_round(
             .iter()
             .map(|o| pose3(&o.pose(t)))
             .collect(),
-        predicted_poses: d.record.predicted_poses.iter().map(pose3).collect(),
+        predicted_poses: d
+            .record
+            .predicted_poses
+            .iter()
+            .map(|p| p.as_ref().map(pose3))
+            .collect(),
         obstacles: problem.obstacles.iter().map(|o| verts(&o.at(t))).collect(),
         predicted,
         regions: d
@@ -173,7 +263,7 @@ fn trace_round(
             .iter()
             .map(|(t, p)| [*t, p.x, p.y])
             .collect(),
-        waited,
+        waited: motion.is_still(),
         collisions,
         absent: problem
             .obstacles

@@ -53,7 +53,7 @@ pub use cspace::PLAN_EXTRA;
 pub use forecast::{Forecast, Forecaster, MAX_SENSED, PLAUSIBLE_FACTOR, PLAUSIBLE_SLACK};
 pub use judge::{Collision, SUBSTEP_MOVE};
 pub use ppide::{NEED_FLOOR, REPLAN_HYSTERESIS, RoundPlanner};
-pub use ppide_trace::{RunReport, Safety, Trace, TraceRound};
+pub use ppide_trace::{Outcome, RunReport, Safety, Trace, TraceRound, Violation};
 pub use timed::TimedPath;
 pub use uncertainty::{ERROR_WINDOW, PredictionErrors};
 
@@ -158,8 +158,9 @@ pub struct ControllerInfo {
 /// What a round's decision records for the trace.
 #[derive(Debug, Clone, Default)]
 pub struct RoundRecord {
-    /// The predicted poses at the end of the round.
-    pub predicted_poses: Vec<Pose>,
+    /// The predicted poses at the end of the round, per obstacle (`None` for one that is
+    /// absent: it has no prediction).
+    pub predicted_poses: Vec<Option<Pose>>,
     /// The regions planned against, if they differ from the predicted obstacles.
     pub regions: Option<Vec<Obstacle>>,
     /// The path planned this round (empty if none).
@@ -188,6 +189,9 @@ pub struct Decision {
     pub implausible_predictions: usize,
     /// No candidate was predicted safe over the horizon.
     pub unsafe_round: bool,
+    /// The static planner's own path failed its exact check this round
+    /// (`ppide_search::Plan::self_check_failed`).
+    pub self_check_failed: bool,
 }
 
 /// Decides the robot's motion round by round. The harness ([`run_with`]) senses nothing
@@ -206,14 +210,14 @@ pub fn run(problem: &DynamicProblem, cfg: &SimConfig, trace: bool) -> (RunReport
 }
 
 mod harness;
-pub use harness::run_with;
+pub use harness::{MOVE_SLACK, SPEED_SLACK, check_contract, run_with};
 
-/// The median of sorted values (0 for none).
-pub fn median(sorted: &[f64]) -> f64 {
+/// The median of sorted values (`None` for none).
+pub fn median(sorted: &[f64]) -> Option<f64> {
     match sorted.len() {
-        0 => 0.0,
-        n if n % 2 == 1 => sorted[n / 2],
-        n => 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]),
+        0 => None,
+        n if n % 2 == 1 => Some(sorted[n / 2]),
+        n => Some(0.5 * (sorted[n / 2 - 1] + sorted[n / 2])),
     }
 }
 

@@ -73,9 +73,9 @@ pub struct RoundPlanner {
 /// A round's stages' results, gathered for the trace.
 struct Predictions {
     sensed: Vec<Pose>,
-    /// Which obstacles exist now (a recorded pedestrian may not yet, or no longer).
-    present: Vec<bool>,
-    ahead: Vec<Vec<Pose>>,
+    /// Per obstacle, its predicted poses over the horizon and lookout; `None` for one that does
+    /// not exist now (a recorded pedestrian may not yet, or no longer).
+    ahead: Vec<Option<Vec<Pose>>>,
     /// Obstacles whose prediction was implausible and replaced by constant velocity.
     implausible: usize,
     micros: f64,
@@ -171,10 +171,9 @@ impl RoundPlanner {
         } else {
             0
         };
-        self.errors.record(self.round, &ahead, &present);
+        self.errors.record(self.round, &ahead);
         Predictions {
             sensed,
-            present,
             ahead,
             implausible,
             micros: clock.elapsed().as_secs_f64() * 1e6,
@@ -248,24 +247,45 @@ impl RoundPlanner {
             workspace: p.workspace,
         };
         let reach = reaches(&futures, t, lookout.until);
-        let (i, verdict, plan_b) = choose(&cands, &futures, &reach, &self.needs(p, t), &lookout);
-        let chosen = if cands.get(i).is_some() {
-            plan_b.clamped(&p.workspace)
-        } else {
-            TimedPath::wait(pos, t, until)
+        let needs = self.needs(p, t);
+        // Standing still is always a candidate (the robot stands in the workspace), so there
+        // is always a choice; without one, the robot waits where it stands, unchecked.
+        let (chosen, verdict) = match choose(&cands, &futures, &reach, &needs, &lookout) {
+            Some((_, verdict, plan_b)) => (plan_b.clamped(&p.workspace), verdict),
+            None => (
+                TimedPath::wait(pos, t, until),
+                Verdict {
+                    safe_until: t,
+                    min_clearance: f64::NEG_INFINITY,
+                },
+            ),
         };
         let executed = chosen.between(t, t + p.round).clamped(&p.workspace);
         self.previous = Some(chosen);
         (executed, verdict)
     }
 
-    /// Whether the robot can never arrive: no plan in a world that never changes.
-    fn hopeless(p: &DynamicProblem, plan: Option<&Plan>) -> bool {
+    /// Whether the robot can never arrive: no plan now, and nothing can change before the time
+    /// limit (every obstacle stands still, and none appears or disappears). A presence window
+    /// that opens or closes later is a change: the way may open then.
+    fn hopeless(p: &DynamicProblem, plan: Option<&Plan>, t: f64) -> bool {
         plan.is_none()
             && p.obstacles
                 .iter()
-                .all(|o| o.motion.spin == 0.0 && o.motion.path == Trajectory::Static)
+                .all(|o| never_changes(o, t, p.time_limit))
     }
+}
+
+/// Whether `o` looks the same at every time from `t` to `until`: it stands still and is present
+/// (or absent) throughout.
+fn never_changes(o: &MovingObstacle, t: f64, until: f64) -> bool {
+    let still = o.motion.spin == 0.0 && o.motion.path == Trajectory::Static;
+    let steady = o.presence().is_none_or(|(a, b)| {
+        let appears = t < a && a <= until;
+        let disappears = t <= b && b < until;
+        !(appears || disappears)
+    });
+    still && steady
 }
 
 impl Controller for RoundPlanner {
@@ -283,21 +303,18 @@ impl Controller for RoundPlanner {
         let pred = self.sense_and_predict(p, t);
         let clock = Instant::now();
         let growth = self.growth(p);
-        let horizon: Vec<Vec<Pose>> = pred
+        let horizon: Vec<Option<Vec<Pose>>> = pred
             .ahead
             .iter()
-            .map(|a| a[..self.cfg.horizon.min(a.len())].to_vec())
+            .map(|a| {
+                a.as_ref()
+                    .map(|a| a[..self.cfg.horizon.min(a.len())].to_vec())
+            })
             .collect();
-        let PlanningWorld { world, fallbacks } = planning_world(
-            p,
-            self.cfg.safety,
-            &pred.sensed,
-            &pred.present,
-            &horizon,
-            pos,
-            &growth,
-        );
+        let PlanningWorld { world, fallbacks } =
+            planning_world(p, self.cfg.safety, &pred.sensed, &horizon, pos, &growth);
         let plan = self.plan(&world, pos, p.goal);
+        let self_check_failed = plan.as_ref().is_some_and(|pl| pl.self_check_failed);
         let plan_micros = clock.elapsed().as_secs_f64() * 1e6;
         let (motion, unsafe_round) = if self.cfg.safety == Safety::Timed {
             let (m, v) = self.choose_motion(p, &pred, &world, plan.as_ref(), t, pos);
@@ -319,12 +336,16 @@ impl Controller for RoundPlanner {
         self.round += 1;
         Decision {
             record: RoundRecord {
-                predicted_poses: pred.ahead.iter().map(|a| a[0]).collect(),
+                predicted_poses: pred
+                    .ahead
+                    .iter()
+                    .map(|a| a.as_ref().map(|a| a[0]))
+                    .collect(),
                 regions: (growth.iter().any(|&g| g > 0.0) || self.cfg.safety != Safety::Snapshot)
                     .then(|| world.obstacles().to_vec()),
                 path: plan.as_ref().map(|pl| pl.path.clone()).unwrap_or_default(),
             },
-            hopeless: Self::hopeless(p, plan.as_ref()),
+            hopeless: Self::hopeless(p, plan.as_ref(), t),
             motion,
             plan_micros,
             round_micros,
@@ -332,6 +353,7 @@ impl Controller for RoundPlanner {
             swept_fallbacks: fallbacks,
             implausible_predictions: pred.implausible,
             unsafe_round,
+            self_check_failed,
         }
     }
 }

@@ -16,8 +16,8 @@ pub const ERROR_WINDOW: usize = 10;
 pub struct PredictionErrors {
     horizon: usize,
     /// Predictions of recent rounds, newest last: (round, per obstacle the poses 1..=H ahead,
-    /// which obstacles were there to be predicted).
-    made: VecDeque<(usize, Vec<Vec<Pose>>, Vec<bool>)>,
+    /// `None` for one that was not there to be predicted).
+    made: VecDeque<(usize, Vec<Option<Vec<Pose>>>)>,
     /// Per obstacle and lead (1..=H), the last errors.
     recent: Vec<Vec<VecDeque<f64>>>,
 }
@@ -49,15 +49,15 @@ impl PredictionErrors {
                 self.recent[i].iter_mut().for_each(VecDeque::clear);
             }
         }
-        for (made_in, predicted, was_present) in &self.made {
+        for (made_in, predicted) in &self.made {
             let lead = round - made_in;
             if lead == 0 || lead > self.horizon {
                 continue;
             }
             for (i, (ahead, now)) in predicted.iter().zip(sensed).enumerate() {
-                if !present[i] || !was_present[i] {
+                let Some(ahead) = ahead.as_ref().filter(|_| present[i]) else {
                     continue;
-                }
+                };
                 let e = error(&ahead[lead - 1], now, reach[i]);
                 let q = &mut self.recent[i][lead - 1];
                 if q.len() == ERROR_WINDOW {
@@ -68,11 +68,10 @@ impl PredictionErrors {
         }
     }
 
-    /// Remembers the predictions made in `round` (per obstacle, 1..=H rounds ahead) of the
-    /// obstacles `present` then.
-    pub fn record(&mut self, round: usize, predicted: &[Vec<Pose>], present: &[bool]) {
-        self.made
-            .push_back((round, predicted.to_vec(), present.to_vec()));
+    /// Remembers the predictions made in `round` (per obstacle, 1..=H rounds ahead; `None` for
+    /// an obstacle that was not there).
+    pub fn record(&mut self, round: usize, predicted: &[Option<Vec<Pose>>]) {
+        self.made.push_back((round, predicted.to_vec()));
         while self.made.len() > self.horizon {
             self.made.pop_front();
         }
@@ -119,11 +118,11 @@ mod tests {
     fn errors_of_each_lead_are_measured_when_their_round_comes() {
         let mut e = PredictionErrors::new(1, 2);
         // Round 0 predicts x = 1 and 2; the obstacle is really at 1.5 and 3.
-        e.record(0, &[vec![pose(1.0), pose(2.0)]], &[true]);
+        e.record(0, &[Some(vec![pose(1.0), pose(2.0)])]);
         e.observe(1, &[pose(1.5)], &[true], &[0.0]);
         // One round's error seen; the two-round lead is estimated as twice it.
         assert_eq!(e.extra(0, 2), vec![0.5, 1.0]);
-        e.record(1, &[vec![pose(3.0), pose(4.0)]], &[true]);
+        e.record(1, &[Some(vec![pose(3.0), pose(4.0)])]);
         e.observe(2, &[pose(3.0)], &[true], &[0.0]);
         // Lead 1: errors 0.5 and 0; lead 2: 1.0; beyond: 0.5 a round.
         assert_eq!(e.extra(0, 3), vec![0.5, 1.0, 1.5]);

@@ -64,7 +64,7 @@ fn with_static_obstacles_ppide_travels_the_static_search_path() {
                 "{} vs {static_len}",
                 r.length
             );
-            assert!(r.ratio + 1e-9 >= r.optimum_ratio.unwrap());
+            assert!(r.ratio.unwrap() + 1e-9 >= r.optimum_ratio.unwrap());
             // Travel time is length / speed: the robot never waits with static obstacles.
             assert!((r.travel_time - static_len / p.speed).abs() < 1e-6);
             assert_eq!(r.waits, 0);
@@ -107,8 +107,8 @@ fn a_wall_crossing_the_robot_between_rounds_is_judged_a_collision() {
 
 fn without_times(mut r: RunReport) -> RunReport {
     r.plan_micros = 0.0;
-    r.plan_micros_median = 0.0;
-    r.round_micros_median = 0.0;
+    r.plan_micros_median = None;
+    r.round_micros_median = None;
     r.predict_micros = 0.0;
     r
 }

@@ -236,3 +236,57 @@ fn an_obstacle_blocks_only_while_present() {
         assert!(always.length > 90.5, "{always:?}");
     }
 }
+
+#[test]
+fn a_way_closed_only_until_t_9_is_taken_once_it_opens() {
+    // A wall across the workspace whose one gap is plugged by a block present from 0 to 9 s:
+    // at 3 m/s the robot reaches the gap after 15 s, long after the block has gone. With "no
+    // path now, and nothing moves" taken as hopeless, both planners stopped after one round.
+    let p = scene(
+        r#"{"workspace": {"min": [0, 0], "max": [100, 100]}, "start": [5, 50], "goal": [95, 50],
+            "obstacles": [
+              {"kind": "segment", "vertices": [[50, 0], [50, 48]]},
+              {"kind": "segment", "vertices": [[50, 52], [50, 100]]},
+              {"kind": "polygon", "vertices": [[49, 47], [51, 47], [51, 53], [49, 53]],
+               "present": [0, 9]}]}"#,
+    );
+    let straight = p.start.distance(p.goal) / p.speed;
+    for c in both(Forecast::Oracle).into_iter().chain(both(AR)) {
+        let (r, _) = run(&p, &c, false);
+        safe_and_arrived(&r);
+        assert!(r.travel_time <= straight + 2.0 * p.round, "{r:?}");
+    }
+}
+
+#[test]
+fn a_static_wall_with_no_gap_is_hopeless_at_once() {
+    // Nothing moves, nothing appears or disappears: the run stops after its first round.
+    let p = scene(
+        r#"{"workspace": {"min": [0, 0], "max": [100, 100]}, "start": [5, 50], "goal": [95, 50],
+            "obstacles": [{"kind": "segment", "vertices": [[50, 0], [50, 100]]}]}"#,
+    );
+    for c in both(Forecast::Oracle) {
+        let (r, _) = run(&p, &c, false);
+        assert!(!r.reached && r.rounds == 1, "{r:?}");
+    }
+}
+
+#[test]
+fn seed_940433_with_a_disc_robot_arrives() {
+    // Table 3's generator, 10 obstacles, radius 0.5, exact prediction: found by 100,000 random
+    // cases of the safety property. The robot came within its planning growth of a static
+    // segment; the segment was then left out of the planning world altogether, the plan ran
+    // through it, following it was unsafe, and the robot waited 572 rounds until the time
+    // limit (A* arrived in 39 rounds, the reference in 38). The segment is now planned against
+    // grown by as much as leaves the robot free.
+    let mut p = generate(&GenParams::new(10, 50, 940_433).moving(1.5))
+        .unwrap()
+        .validate_dynamic()
+        .unwrap();
+    p.radius = 0.5;
+    for c in both(Forecast::Oracle) {
+        let (r, _) = run(&p, &c, false);
+        safe_and_arrived(&r);
+        assert!(r.rounds <= 50, "{r:?}");
+    }
+}

@@ -580,19 +580,17 @@ impl Scenario {
 
     /// Validates everything, motions included, and builds the dynamic problem.
     pub fn validate_dynamic(&self) -> Result<DynamicProblem, ScenarioError> {
-        let problem = self.validate()?;
+        let (problem, obstacles) = self.validate_with_motions()?;
         let (speed, round, time_limit) = self.timing()?;
-        let ws = *problem.world.workspace();
-        let shapes = self.build_obstacles()?;
-        let obstacles = self
-            .obstacles
-            .iter()
-            .zip(&shapes)
-            .enumerate()
-            .map(|(i, (spec, shape))| moving_obstacle(i, spec, shape, &ws, round, time_limit))
-            .collect::<Result<Vec<_>, ScenarioError>>()?;
+        for (i, o) in obstacles.iter().enumerate() {
+            within_a_round(
+                format!("obstacles[{i}].motion"),
+                o.max_vertex_speed(0.0, time_limit),
+                round,
+            )?;
+        }
         Ok(DynamicProblem {
-            workspace: ws,
+            workspace: *problem.world.workspace(),
             obstacles,
             start: problem.start,
             goal: problem.goal,
@@ -601,6 +599,21 @@ impl Scenario {
             round,
             time_limit,
         })
+    }
+
+    /// Every obstacle with its motion (bouncing off the workspace walls, present only when the
+    /// file says), in file order.
+    fn moving_obstacles(
+        &self,
+        shapes: &[Obstacle],
+        ws: &Workspace,
+    ) -> Result<Vec<MovingObstacle>, ScenarioError> {
+        self.obstacles
+            .iter()
+            .zip(shapes)
+            .enumerate()
+            .map(|(i, (spec, shape))| moving_obstacle(i, spec, shape, ws))
+            .collect()
     }
 
     /// The robot's speed, the round and the time limit (defaults where absent), checked: each
@@ -626,22 +639,30 @@ impl Scenario {
         Ok((speed, round, time_limit))
     }
 
-    /// Validates everything and builds the planning problem.
+    /// Validates everything and builds the planning problem: the world at t = 0.
+    ///
+    /// An obstacle has one pose at each time, the same for every part of the program: at t = 0
+    /// it stands where its motion puts it then. For every motion but `trajectory` that is where
+    /// its `vertices` are; a `trajectory` places the shape's reference point at its samples
+    /// (held before the first), so its `vertices` give only the shape, and validation, `plan`,
+    /// the start and goal checks, the simulation and the judge all see it at its first sample.
     pub fn validate(&self) -> Result<Problem, ScenarioError> {
+        self.validate_with_motions().map(|(problem, _)| problem)
+    }
+
+    /// [`Scenario::validate`], with the moving obstacles it placed at t = 0.
+    fn validate_with_motions(&self) -> Result<(Problem, Vec<MovingObstacle>), ScenarioError> {
         self.check_limits()?;
         let ws = Workspace::new(v(self.workspace.min), v(self.workspace.max))
             .map_err(ScenarioError::Workspace)?;
         let shapes = self.build_obstacles()?;
         self.check_presence()?;
+        let moving = self.moving_obstacles(&shapes, &ws)?;
         // The world at t = 0: obstacles that exist then (indices in errors stay the file's).
-        let here: Vec<usize> = (0..shapes.len())
-            .filter(|&i| {
-                self.obstacles[i]
-                    .present
-                    .is_none_or(|[a, b]| a <= 0.0 && 0.0 <= b)
-            })
+        let here: Vec<usize> = (0..moving.len())
+            .filter(|&i| moving[i].present_at(0.0))
             .collect();
-        let world = World::new(ws, here.iter().map(|&i| shapes[i].clone()).collect());
+        let world = World::new(ws, here.iter().map(|&i| moving[i].at(0.0)).collect());
         let radius = match self.robot.as_ref().and_then(|r| r.radius) {
             None => 0.0,
             Some(r) if r >= 0.0 => r,
@@ -661,12 +682,13 @@ impl Scenario {
         };
         let start = check_point(&world, "start", self.start, radius, &here).map_err(in_file)?;
         let goal = check_point(&world, "goal", self.goal, radius, &here).map_err(in_file)?;
-        Ok(Problem {
+        let problem = Problem {
             world,
             start,
             goal,
             radius,
-        })
+        };
+        Ok((problem, moving))
     }
 }
 
@@ -697,26 +719,19 @@ fn within_a_round(path: String, speed: f64, round: f64) -> Result<(), ScenarioEr
     Ok(())
 }
 
-/// Obstacle `i` with its motion (bouncing off the workspace walls, present only when the file
-/// says), refused when any vertex moves too far in a round.
+/// Obstacle `i` with its motion, bouncing off the workspace walls and present only when the
+/// file says.
 fn moving_obstacle(
     i: usize,
     spec: &ObstacleSpec,
     shape: &Obstacle,
     ws: &Workspace,
-    round: f64,
-    time_limit: f64,
 ) -> Result<MovingObstacle, ScenarioError> {
     let motion = match &spec.motion {
         None => Motion::new(Trajectory::Static),
         Some(m) => m.build(&format!("obstacles[{i}].motion"))?,
     };
     let plain = MovingObstacle::new(shape.clone(), motion.clone());
-    within_a_round(
-        format!("obstacles[{i}].motion"),
-        plain.max_vertex_speed(0.0, time_limit),
-        round,
-    )?;
     let bounce = spec.motion.as_ref().is_some_and(MotionSpec::bounce);
     let moving = if bounce {
         MovingObstacle::new(shape.clone(), motion.with_bounce(ws, plain.reach()))
@@ -983,6 +998,36 @@ mod tests {
     #[test]
     fn empty_workspace_is_refused() {
         assert!(err(&BASE.replace("[10, 10]", "[0, 10]")).starts_with("workspace:"));
+    }
+
+    /// A 2 m square whose vertices stand at (20..22, 49..51) but whose recorded trajectory
+    /// puts it at (60, 50) from t = 0, with the start at `start`.
+    fn recorded_square_elsewhere(start: &str) -> String {
+        format!(
+            r#"{{"workspace": {{"min": [0, 0], "max": [100, 100]}}, "start": {start}, "goal": [95, 50],
+                "obstacles": [{{"kind": "polygon", "vertices": [[20, 49], [22, 49], [22, 51], [20, 51]],
+                  "motion": {{"type": "trajectory", "samples": [[0, 60, 50], [10, 60, 50]]}}}}]}}"#
+        )
+    }
+
+    #[test]
+    fn a_recorded_obstacle_is_where_its_first_sample_is_at_t_0() {
+        // Where the trajectory puts it at t = 0: refused, by `validate` as by `validate_dynamic`.
+        let there = recorded_square_elsewhere("[60.5, 50]");
+        assert_eq!(err(&there), "start: inside obstacles[0]");
+        assert_eq!(dyn_err(&there), "start: inside obstacles[0]");
+        // Where only its vertices are: free, for both, and the t = 0 worlds agree.
+        let vertices = recorded_square_elsewhere("[21, 50]");
+        assert_eq!(err(&vertices), "ok");
+        assert_eq!(dyn_err(&vertices), "ok");
+        let s = Scenario::from_json(&vertices).unwrap();
+        let (plan, sim) = (s.validate().unwrap(), s.validate_dynamic().unwrap());
+        assert_eq!(plan.world.obstacles(), sim.world_at(0.0).obstacles());
+        assert!(
+            !plan
+                .world
+                .reach(DVec2::new(55.0, 50.0), DVec2::new(65.0, 50.0))
+        );
     }
 
     fn dyn_err(text: &str) -> String {

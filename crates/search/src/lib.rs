@@ -49,6 +49,10 @@ pub struct Plan {
     pub repairs: u32,
     /// Whether the planner gave up and returned the exact optimum instead.
     pub fallback: bool,
+    /// Whether the planner's own path failed its final exact check ([`verified`]) and the
+    /// exact optimum was returned instead. That is a bug in the planner, not a give-up, so it
+    /// is counted apart from `fallback` (which stays false then); it should never happen.
+    pub self_check_failed: bool,
 }
 
 impl Plan {
@@ -58,6 +62,7 @@ impl Plan {
             path,
             repairs: 0,
             fallback: false,
+            self_check_failed: false,
         }
     }
 

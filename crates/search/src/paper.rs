@@ -49,9 +49,11 @@ impl Planner for PaperSearch {
             path,
             repairs: ctx.repairs,
             fallback,
+            self_check_failed: false,
         };
         // Repair leaves no defect and the shortcut pass keeps validity, so this check should
-        // never fail; if it does, the optimum is the honest answer.
+        // never fail; if it does, the optimum is the honest answer, flagged as a failed
+        // self-check (not as a fallback, which is a legitimate give-up).
         verified(world, start, goal, plan).or_else(|_| {
             let path = shortest_path(world, start, goal).ok_or(PlanError::NoPath)?;
             verified(
@@ -61,7 +63,8 @@ impl Planner for PaperSearch {
                 Plan {
                     path,
                     repairs: ctx.repairs,
-                    fallback: true,
+                    fallback: false,
+                    self_check_failed: true,
                 },
             )
         })

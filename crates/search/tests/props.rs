@@ -41,6 +41,12 @@ fn check_planners(w: &World, p: DVec2, q: DVec2) -> Result<(), TestCaseError> {
                     planner.name()
                 );
                 prop_assert!(best.length() + LENGTH_SLACK >= p.distance(q));
+                prop_assert!(
+                    !plan.self_check_failed,
+                    "{}'s own path failed its exact check: {:?}",
+                    planner.name(),
+                    plan
+                );
             }
             (b, g) => prop_assert!(
                 false,

@@ -77,9 +77,9 @@ pub struct Comparison {
     /// Those in which both reached the goal: the runs the time ratios are over.
     pub compared: usize,
     /// Mean of the planner's travel time / the reference's.
-    pub mean_time_ratio: f64,
+    pub mean_time_ratio: Option<f64>,
     /// Median of the same.
-    pub median_time_ratio: f64,
+    pub median_time_ratio: Option<f64>,
     /// The planner's collisions in runs the reference solved: avoidable ones.
     pub collisions_avoidable: usize,
     /// Its collisions in the other runs.
@@ -95,8 +95,8 @@ pub fn compare(runs: &[BatchRun], references: &[SeededReference]) -> Comparison 
         runs: 0,
         avoidable: 0,
         compared: 0,
-        mean_time_ratio: 0.0,
-        median_time_ratio: 0.0,
+        mean_time_ratio: None,
+        median_time_ratio: None,
         collisions_avoidable: 0,
         collisions_other: 0,
         colliding_avoidable_runs: 0,
@@ -122,7 +122,7 @@ pub fn compare(runs: &[BatchRun], references: &[SeededReference]) -> Comparison 
     }
     ratios.sort_by(f64::total_cmp);
     c.compared = ratios.len();
-    c.mean_time_ratio = ratios.iter().sum::<f64>() / ratios.len().max(1) as f64;
+    c.mean_time_ratio = ppide_planner::bench::mean(ratios.iter().copied());
     c.median_time_ratio = median(&ratios);
     c
 }

@@ -80,7 +80,11 @@ impl Controller for Reference {
             motion,
             record: RoundRecord {
                 // It knows the future: its "prediction" is the truth.
-                predicted_poses: problem.obstacles.iter().map(|o| o.pose(end)).collect(),
+                predicted_poses: problem
+                    .obstacles
+                    .iter()
+                    .map(|o| o.present_at(t).then(|| o.pose(end)))
+                    .collect(),
                 regions: None,
                 path,
             },
@@ -91,6 +95,7 @@ impl Controller for Reference {
             swept_fallbacks: 0,
             implausible_predictions: 0,
             unsafe_round: false,
+            self_check_failed: false,
         }
     }
 }

@@ -98,6 +98,143 @@ pub struct Collision {
     pub moving: bool,
 }
 
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// The robot reached the goal within the time limit.
+    Reached,
+    /// The controller found no path, and nothing could change before the time limit (every
+    /// obstacle static, none appearing or disappearing): the run stopped early.
+    NoPath,
+    /// The time limit passed before the robot arrived.
+    TimeLimit,
+    /// The controller broke the harness's contract (see [`Violation`]); its motion was not
+    /// executed and the run stopped there.
+    ContractViolation,
+}
+
+impl Outcome {
+    /// Every outcome, in a fixed order.
+    pub const ALL: [Outcome; 4] = [
+        Outcome::Reached,
+        Outcome::NoPath,
+        Outcome::TimeLimit,
+        Outcome::ContractViolation,
+    ];
+
+    /// The outcome's name, as in the JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Reached => "reached",
+            Outcome::NoPath => "no_path",
+            Outcome::TimeLimit => "time_limit",
+            Outcome::ContractViolation => "contract_violation",
+        }
+    }
+}
+
+impl fmt::Display for Outcome {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// How a controller's motion for a round broke the harness's contract: it must start where and
+/// when the round does, at finite times and positions inside the workspace, with times that
+/// never decrease, at a speed never above v0 (so no jump in zero time), and end by the round's
+/// end.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Violation {
+    /// The first sample is not the round's start time and the robot's position.
+    StartsElsewhere {
+        /// The round (0-based).
+        round: usize,
+    },
+    /// A sample's time or position is not finite.
+    NotFinite {
+        /// The round (0-based).
+        round: usize,
+        /// The sample's index.
+        sample: usize,
+    },
+    /// A sample lies outside the workspace.
+    LeavesWorkspace {
+        /// The round (0-based).
+        round: usize,
+        /// The sample's index.
+        sample: usize,
+    },
+    /// A sample's time is earlier than the one before it.
+    TimeRunsBackwards {
+        /// The round (0-based).
+        round: usize,
+        /// The sample's index.
+        sample: usize,
+    },
+    /// The robot moves between two samples at the same time: a jump in zero time.
+    Teleport {
+        /// The round (0-based).
+        round: usize,
+        /// The index of the sample it jumps to.
+        sample: usize,
+    },
+    /// The robot moves faster than v0 into this sample.
+    TooFast {
+        /// The round (0-based).
+        round: usize,
+        /// The sample's index.
+        sample: usize,
+        /// The speed, m/s.
+        speed: f64,
+        /// v0, m/s.
+        limit: f64,
+    },
+    /// The motion ends after the round does.
+    EndsAfterRound {
+        /// The round (0-based).
+        round: usize,
+    },
+}
+
+impl fmt::Display for Violation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Violation::StartsElsewhere { round } => write!(
+                f,
+                "round {round}: the motion does not start at the round's start and the robot's position"
+            ),
+            Violation::NotFinite { round, sample } => {
+                write!(f, "round {round}: sample {sample} is not finite")
+            }
+            Violation::LeavesWorkspace { round, sample } => {
+                write!(f, "round {round}: sample {sample} is outside the workspace")
+            }
+            Violation::TimeRunsBackwards { round, sample } => write!(
+                f,
+                "round {round}: sample {sample} is earlier than the one before it"
+            ),
+            Violation::Teleport { round, sample } => write!(
+                f,
+                "round {round}: the robot jumps to sample {sample} in zero time"
+            ),
+            Violation::TooFast {
+                round,
+                sample,
+                speed,
+                limit,
+            } => write!(
+                f,
+                "round {round}: the robot moves at {speed} m/s into sample {sample}, above v0 = {limit} m/s"
+            ),
+            Violation::EndsAfterRound { round } => {
+                write!(f, "round {round}: the motion ends after the round")
+            }
+        }
+    }
+}
+
 /// What one run did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -114,8 +251,13 @@ pub struct RunReport {
     pub margin: f64,
     /// Standard deviation of the noise on sensed positions, m.
     pub sensor_noise: f64,
-    /// Whether the robot reached the goal within the time limit.
+    /// Whether the robot reached the goal within the time limit (`outcome` is `reached`).
     pub reached: bool,
+    /// How the run ended.
+    pub outcome: Outcome,
+    /// The controller's broken contract, when `outcome` is `contract_violation`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub violation: Option<Violation>,
     /// How many (round, obstacle) pairs had a collision.
     pub collisions: usize,
     /// Collisions while moving.
@@ -143,17 +285,22 @@ pub struct RunReport {
     pub travel_time: f64,
     /// Metres travelled.
     pub length: f64,
-    /// length / |pq|: the paper's R.
-    pub ratio: f64,
+    /// length / |pq|: the paper's R, for a run that reached the goal (`None` otherwise: the
+    /// length of a run that stopped short is not a path's).
+    pub ratio: Option<f64>,
     /// R* of the exact optimum on the t = 0 snapshot (None if it has no path).
     pub optimum_ratio: Option<f64>,
     /// Planning compute time over all rounds, µs.
     pub plan_micros: f64,
-    /// Median planning compute time per round, µs.
-    pub plan_micros_median: f64,
+    /// Median planning compute time per round, µs (`None` when no round was played).
+    pub plan_micros_median: Option<f64>,
     /// Median compute time per round of planning plus choosing the motion (the safety check),
-    /// µs.
-    pub round_micros_median: f64,
+    /// µs (`None` when no round was played).
+    pub round_micros_median: Option<f64>,
+    /// Rounds whose static plan failed the planner's own exact check, so that the exact
+    /// optimum was used instead (`ppide_search::Plan::self_check_failed`): a planner bug,
+    /// counted apart from its legitimate fallbacks; it should stay 0.
+    pub self_check_failures: usize,
     /// Prediction compute time over all rounds, µs.
     pub predict_micros: f64,
     /// The collisions, in order.
@@ -170,11 +317,12 @@ pub struct TraceRound {
     pub robot: [f64; 2],
     /// True obstacle poses at the start of the round: reference point x, y and heading.
     pub poses: Vec<[f64; 3]>,
-    /// Predicted poses at the end of the round.
-    pub predicted_poses: Vec<[f64; 3]>,
+    /// Predicted poses at the end of the round (`None` for an obstacle that is absent, which
+    /// has no prediction).
+    pub predicted_poses: Vec<Option<[f64; 3]>>,
     /// True obstacle vertices at the start of the round.
     pub obstacles: Vec<Vec<[f64; 2]>>,
-    /// Predicted obstacle vertices at the end of the round.
+    /// Predicted obstacle vertices at the end of the round (empty for an absent obstacle).
     pub predicted: Vec<Vec<[f64; 2]>>,
     /// The regions the planner planned against (swept and grown by the clearance), when they
     /// differ from `predicted`; any number of polygons or segments.
@@ -231,6 +379,27 @@ pub struct Trace {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn outcome_names_round_trip_through_json() {
+        for o in Outcome::ALL {
+            let json = serde_json::to_string(&o).unwrap();
+            assert_eq!(json, format!("\"{o}\""));
+            assert_eq!(serde_json::from_str::<Outcome>(&json).unwrap(), o);
+        }
+        let v = Violation::TooFast {
+            round: 2,
+            sample: 1,
+            speed: 4.0,
+            limit: 3.0,
+        };
+        let json = serde_json::to_string(&v).unwrap();
+        assert_eq!(
+            json,
+            r#"{"kind":"too_fast","round":2,"sample":1,"speed":4.0,"limit":3.0}"#
+        );
+        assert_eq!(serde_json::from_str::<Violation>(&json).unwrap(), v);
+    }
 
     #[test]
     fn safety_names_round_trip_through_json_and_strings() {

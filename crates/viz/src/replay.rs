@@ -414,7 +414,14 @@ fn replay_data(trace: &Trace, f: &Frame) -> String {
                 t: Num(r.t),
                 r: Cm::of(r.robot),
                 p: Cm::of(r.poses.iter().flatten().copied()),
-                q: Cm::of(r.predicted_poses.iter().flatten().copied()),
+                // An absent obstacle has no prediction; the page hides it (`a`), so its slot
+                // holds its true pose only to keep three numbers per obstacle.
+                q: Cm::of(
+                    r.predicted_poses
+                        .iter()
+                        .zip(&r.poses)
+                        .flat_map(|(q, p)| q.unwrap_or(*p)),
+                ),
                 s: r.regions.as_ref().map(|rs| {
                     rs.iter()
                         .map(|p| Cm::of(p.iter().flatten().copied()))

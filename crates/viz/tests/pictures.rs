@@ -183,7 +183,7 @@ fn a_long_replay_stays_small() {
             TraceRound {
                 t,
                 robot: [5.0 + 0.18 * t, 50.0 + 0.03 * t],
-                predicted_poses: poses.clone(),
+                predicted_poses: poses.iter().copied().map(Some).collect(),
                 obstacles: vec![shape.clone(); n],
                 predicted: vec![shape.clone(); n],
                 regions: Some(vec![shape.iter().chain(&shape).copied().collect(); n]),
