@@ -13,6 +13,11 @@
 use crate::MovingObstacle;
 use ppide_geometry::{DVec2, distance_point_segment, rigid};
 
+/// The largest distance any obstacle point moves within one sub-step of the collision judge,
+/// metres: the judge may misjudge a graze closer than this, and planners that must satisfy
+/// the judge keep this much more clearance (or check conservatively with this step).
+pub const SUBSTEP_MOVE: f64 = 0.02;
+
 /// The most sub-steps one check takes; past it, sub-steps grow beyond the requested step.
 /// A validated scenario needs at most 10 000 per obstacle and round (ppide_scene::limits).
 pub const MAX_SUBSTEPS: usize = 100_000;

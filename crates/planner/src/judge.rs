@@ -20,8 +20,7 @@ use ppide_motion::MovingObstacle;
 use ppide_motion::clearance::{Check, check};
 pub use ppide_trace::Collision;
 
-/// The largest distance any obstacle point moves within one sub-step of the judge, metres.
-pub const SUBSTEP_MOVE: f64 = 0.02;
+pub use ppide_motion::clearance::SUBSTEP_MOVE;
 
 pub use ppide_motion::clearance::MAX_SUBSTEPS;
 

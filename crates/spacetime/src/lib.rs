@@ -13,8 +13,9 @@
 //! to the lattice points near them. The robot moves at v0 along edges and may wait at any
 //! vertex for any real time. A lattice point is safe when every obstacle is at least the
 //! robot's radius + margin + [`CLEARANCE_SLACK`] plus half the longest edge away, which makes
-//! every move between safe points safe (`sipp`); safe intervals come from the obstacles'
-//! closed-form motions with a distance bound (`field`); the joins of the start and goal are
+//! every move between safe points safe; safe intervals come from the obstacles' closed-form
+//! motions with a distance bound (the search and the intervals are crate ppide-sipp's, shared
+//! with the loop's receding-horizon planner); the joins of the start and goal are
 //! checked continuously. SIPP returns the earliest arrival on the lattice under these rules. A
 //! greedy any-angle pass (`shorten`) then straightens it wherever the continuous check allows,
 //! never arriving anywhere later than the lattice trajectory, so the arrival only improves
@@ -52,30 +53,23 @@
 
 mod batch;
 mod controller;
-mod field;
-mod lattice;
-mod shorten;
-mod sipp;
 mod trajectory;
 
 pub use batch::{Comparison, SeededReference, Yardstick, compare, reference_batch};
 pub use controller::{Reference, ReferenceRun, reference_run, reference_run_with};
-pub use field::{BLOCK, MAX_STEPS, QUANTUM};
-pub use lattice::Moves;
-pub use shorten::LOOKAHEAD;
-pub use sipp::{JOIN_STEP, MAX_JOIN_TRIALS};
+pub use ppide_sipp::Moves;
 
-use lattice::Lattice;
-use ppide_geometry::{DVec2, Workspace};
+use ppide_geometry::Workspace;
 use ppide_planner::TimedPath;
 use ppide_scene::DynamicProblem;
+use ppide_sipp::{Among, Bounds, Field, Frame, Hop, Lattice, Need, Target};
 use serde::Serialize;
 use std::fmt;
 use trajectory::Verdict;
 
 /// Clearance kept beyond the robot's radius and margin, m: the judge sub-steps motions that are
-/// not uniform translations in steps of `judge::SUBSTEP_MOVE` and may misjudge a graze closer
-/// than that; keeping this much more makes its verdict certain.
+/// not uniform translations in steps of `SUBSTEP_MOVE` and may misjudge a graze closer than
+/// that; keeping this much more makes its verdict certain.
 pub const CLEARANCE_SLACK: f64 = ppide_planner::SUBSTEP_MOVE;
 
 /// The default lattice: this many cells along the workspace's longer side (0.25 m on 100 m).
@@ -270,39 +264,42 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
     )
     .ok_or(NoTrajectory::Lattice { cell })?;
     let need = problem.radius + settings.margin + CLEARANCE_SLACK;
-    let r = need + 0.5 * lattice.longest_edge();
+    let needs = vec![Need::constant(need); problem.obstacles.len()];
     let straight = problem.start.distance(problem.goal) / problem.speed;
     let mut horizon = (FIRST_HORIZON_FACTOR * straight)
         .max(MIN_FIRST_HORIZON)
         .min(problem.time_limit);
     loop {
-        let mut field = field::Field::new(
-            &problem.obstacles,
-            &lattice,
-            (need, r),
+        let frame = Frame {
+            origin: 0.0,
             horizon,
-            problem.speed,
-        );
-        let bounds = sipp::Bounds {
+            speed: problem.speed,
+        };
+        let mut field = Field::new(&problem.obstacles, &needs, &lattice, frame);
+        let bounds = Bounds {
             horizon,
             max_expansions: MAX_EXPANSIONS,
             max_states: MAX_STATES,
+            ceiling: f64::INFINITY,
         };
-        let (outcome, expansions) = sipp::search(&mut field, &lattice, problem.speed, bounds);
+        let (outcome, expansions) =
+            ppide_sipp::search(&mut field, &lattice, problem.speed, bounds, Target::Goal);
         stats.horizon = horizon;
         stats.expansions += expansions;
         stats.states = field.states();
         stats.queries += field.queries;
         match outcome {
-            sipp::Outcome::Found(hops) => return finish(problem, &lattice, &hops, need, stats),
-            sipp::Outcome::StartBlocked => return Err(NoTrajectory::StartBlocked),
-            sipp::Outcome::Limit => return Err(NoTrajectory::WorkLimit { expansions }),
-            sipp::Outcome::Exhausted if horizon >= problem.time_limit => {
+            ppide_sipp::Outcome::Found(hops, _) => {
+                return finish(problem, &lattice, &hops, &needs, stats);
+            }
+            ppide_sipp::Outcome::StartBlocked => return Err(NoTrajectory::StartBlocked),
+            ppide_sipp::Outcome::Limit => return Err(NoTrajectory::WorkLimit { expansions }),
+            ppide_sipp::Outcome::Exhausted if horizon >= problem.time_limit => {
                 return Err(NoTrajectory::Unreachable {
                     time_limit: problem.time_limit,
                 });
             }
-            sipp::Outcome::Exhausted => horizon = (2.0 * horizon).min(problem.time_limit),
+            ppide_sipp::Outcome::Exhausted => horizon = (2.0 * horizon).min(problem.time_limit),
         }
     }
 }
@@ -312,13 +309,19 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
 fn finish(
     problem: &DynamicProblem,
     lattice: &Lattice,
-    hops: &[sipp::Hop],
-    need: f64,
+    hops: &[Hop],
+    needs: &[Need],
     stats: Stats,
 ) -> Result<Plan, NoTrajectory> {
-    let coarse = samples(lattice, hops);
+    let coarse = ppide_sipp::samples(lattice, hops);
     let lattice_arrival = hops.last().map_or(0.0, |h| h.arrive);
-    let short = shorten::shorten(&problem.obstacles, need, problem.speed, &coarse);
+    let among = Among {
+        obstacles: &problem.obstacles,
+        needs,
+        origin: 0.0,
+        speed: problem.speed,
+    };
+    let short = ppide_sipp::shorten(among, &coarse, true);
     let mut refusal = None;
     for s in [short, coarse] {
         match trajectory::verdict(problem, &s) {
@@ -341,28 +344,4 @@ fn finish(
         }
     }
     Err(refusal.unwrap_or(NoTrajectory::StartBlocked))
-}
-
-/// The timed samples of the hops: wait where the robot is, then move. A run of equal lattice
-/// moves without waiting is one straight piece at v0, so only its ends are kept.
-fn samples(lattice: &Lattice, hops: &[sipp::Hop]) -> Vec<(f64, DVec2)> {
-    let mut out: Vec<(f64, DVec2)> = vec![(0.0, lattice.position(lattice.start()))];
-    let offset = |a: sipp::Hop, b: sipp::Hop| -> Option<(i64, i64)> {
-        let ((i0, j0), (i1, j1)) = (lattice.coords(a.vertex)?, lattice.coords(b.vertex)?);
-        Some((i1 as i64 - i0 as i64, j1 as i64 - j0 as i64))
-    };
-    for k in 1..hops.len() {
-        let (from, to) = (hops[k - 1], hops[k]);
-        let moved_on = k >= 2 && to.depart == from.arrive && from.depart == hops[k - 2].arrive;
-        let same =
-            moved_on && offset(hops[k - 2], from).is_some_and(|o| offset(from, to) == Some(o));
-        if same {
-            // Extend the straight piece that ends at `from`.
-            out.pop();
-        } else if out.last() != Some(&(to.depart, lattice.position(from.vertex))) {
-            out.push((to.depart, lattice.position(from.vertex)));
-        }
-        out.push((to.arrive, lattice.position(to.vertex)));
-    }
-    out
 }

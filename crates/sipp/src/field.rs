@@ -1,16 +1,22 @@
-//! Safe intervals: the times at which a vertex is clear of every true obstacle by a radius
-//! `r` (the clearance the robot needs plus half the longest edge, or for the start, where the
-//! robot only waits before its join to the lattice is checked continuously, the clearance
-//! alone), computed lazily, the first time the search reaches a vertex. The goal needs none:
-//! arriving ends the run.
+//! Safe intervals: the times at which a vertex is clear of every obstacle by a radius `r` (the
+//! clearance the robot needs from that obstacle plus half the longest edge, or for the start,
+//! where the robot only waits before its join to the lattice is checked continuously, the
+//! clearance alone), computed lazily, the first time the search reaches a vertex. The goal
+//! needs none: arriving ends the run.
+//!
+//! Times are seconds after the field's origin `t0` (the moment the search starts from); the
+//! obstacles are asked at `t0 + τ`. The clearance needed from each obstacle is a [`Need`]: a
+//! constant for the reference among the true motions, growing with the time ahead for a
+//! robot among predictions (a prediction set widens with lead).
 //!
 //! The distance from a fixed point to an obstacle changes no faster than the obstacle's
-//! fastest point moves (`MovingObstacle::max_vertex_speed`, spin included). So one distance
-//! `d >= r` at time t proves the point clear until t + (d - r) / vmax, and one `d < r` proves
-//! nothing for (r - d) / vmax: the stepping below jumps by those amounts, never by less than
-//! the time the obstacle needs to move [`QUANTUM`]. What it calls blocked is a superset of the
-//! truly blocked times (by at most that quantum at each end, and when the obstacle passes
-//! within a quantum of `r`); what it calls safe is safe. Static obstacles take one step.
+//! fastest point moves (`MovingObstacle::max_vertex_speed`, spin included), and the need grows
+//! no faster than its steepest slope. So one distance `d >= r` at time τ proves the point
+//! clear until τ + (d - r) / (vmax + slope), and one `d < r` proves nothing for (r - d) / vmax:
+//! the stepping below jumps by those amounts, never by less than the time the obstacle needs to
+//! move [`QUANTUM`]. What it calls blocked is a superset of the truly blocked times (by at most
+//! that quantum at each end, and when the obstacle passes within a quantum of `r`); what it
+//! calls safe is safe. Static obstacles with a constant need take one step.
 //!
 //! To keep the per-vertex work small, the lattice is cut into blocks of [`BLOCK`] × [`BLOCK`]
 //! points: for each block and obstacle, the same stepping at the block's centre with the
@@ -20,7 +26,7 @@
 use crate::lattice::{Lattice, Vertex};
 use ppide_geometry::{DVec2, Obstacle};
 use ppide_motion::MovingObstacle;
-use ppide_motion::clearance::{Check, check};
+use ppide_motion::clearance::{Check, SUBSTEP_MOVE, check};
 
 /// The smallest spatial step of the stepping, m: a blocked interval may be that much (in
 /// obstacle motion) longer at each end than the truth.
@@ -37,8 +43,68 @@ pub const MAX_STEPS: u64 = 100_000;
 /// Lattice points per block side.
 pub const BLOCK: usize = 8;
 
-/// A time interval [from, to], s.
-pub(crate) type Span = (f64, f64);
+/// A time interval [from, to], s after the field's origin.
+pub type Span = (f64, f64);
+
+/// The clearance the robot's centre must keep from one obstacle, m, as a function of the time
+/// ahead τ (s after the field's origin): piecewise linear through its knots, constant before
+/// the first and after the last, never decreasing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Need {
+    knots: Vec<(f64, f64)>,
+    slope: f64,
+}
+
+impl Need {
+    /// The same clearance at every time.
+    pub fn constant(need: f64) -> Need {
+        Need {
+            knots: vec![(0.0, need)],
+            slope: 0.0,
+        }
+    }
+
+    /// Through the knots (τ, need), τ increasing; each need is raised to the largest before it,
+    /// so the profile never decreases. `None` for no knots, times not increasing, or a value
+    /// that is not finite.
+    pub fn through(knots: &[(f64, f64)]) -> Option<Need> {
+        let finite = knots.iter().all(|(t, n)| t.is_finite() && n.is_finite());
+        let increasing = knots.windows(2).all(|w| w[1].0 > w[0].0);
+        if knots.is_empty() || !finite || !increasing {
+            return None;
+        }
+        let mut out: Vec<(f64, f64)> = Vec::with_capacity(knots.len());
+        let mut slope: f64 = 0.0;
+        for &(t, n) in knots {
+            let n = out.last().map_or(n, |&(_, m)| n.max(m));
+            if let Some(&(t0, n0)) = out.last() {
+                slope = slope.max((n - n0) / (t - t0));
+            }
+            out.push((t, n));
+        }
+        Some(Need { knots: out, slope })
+    }
+
+    /// The clearance at τ.
+    pub fn at(&self, tau: f64) -> f64 {
+        let k = self.knots.partition_point(|&(t, _)| t <= tau);
+        match (k.checked_sub(1).map(|i| self.knots[i]), self.knots.get(k)) {
+            (None, _) => self.knots[0].1,
+            (Some((_, n)), None) => n,
+            (Some((t0, n0)), Some(&(t1, n1))) => n0 + (n1 - n0) * (tau - t0) / (t1 - t0),
+        }
+    }
+
+    /// The steepest growth, m/s.
+    pub fn slope(&self) -> f64 {
+        self.slope
+    }
+
+    /// The largest clearance at any time.
+    pub fn most(&self) -> f64 {
+        self.knots[self.knots.len() - 1].1
+    }
+}
 
 /// An obstacle's shape at t = 0 (its body frame) with what a distance query needs.
 struct Body {
@@ -48,10 +114,12 @@ struct Body {
     origin: DVec2,
     /// The fastest any point of the obstacle moves within the horizon, m/s.
     vmax: f64,
+    /// The field's origin, s: distances are asked at `t0 + τ`.
+    t0: f64,
 }
 
 impl Body {
-    fn new(o: &MovingObstacle, horizon: f64) -> Body {
+    fn new(o: &MovingObstacle, t0: f64, horizon: f64) -> Body {
         let base = o.base();
         Body {
             edges: base
@@ -63,13 +131,14 @@ impl Body {
                 .collect(),
             polygon: matches!(base, Obstacle::Planar(_)),
             origin: o.origin(),
-            vmax: o.max_vertex_speed(0.0, horizon),
+            vmax: o.max_vertex_speed(t0, t0 + horizon),
+            t0,
         }
     }
 
-    /// The signed distance from `u` to the obstacle at time t: negative inside a polygon.
-    fn distance(&self, o: &MovingObstacle, u: DVec2, t: f64) -> f64 {
-        let pose = o.pose(t);
+    /// The signed distance from `u` to the obstacle at τ: negative inside a polygon.
+    fn distance(&self, o: &MovingObstacle, u: DVec2, tau: f64) -> f64 {
+        let pose = o.pose(self.t0 + tau);
         let mut p = u - pose.position;
         if pose.heading != 0.0 {
             let (s, c) = (-pose.heading).sin_cos();
@@ -105,36 +174,41 @@ fn push_merged(out: &mut Vec<Span>, span: Span) {
     }
 }
 
-/// Appends to `out` (in order, merged) the times in [t0, t1] at which the point `u` may be
-/// closer than `r` to the obstacle. Returns the distance queries made.
+/// Appends to `out` (in order, merged) the times in `span` at which the point `u` may be
+/// closer than `need.at(τ) + extra + reach` to the obstacle (`extra`: half the longest edge for
+/// a lattice point; `reach`: a block's half-diagonal for a block window). Returns the distance
+/// queries made.
 fn blocked(
     body: &Body,
     o: &MovingObstacle,
     u: DVec2,
-    r: f64,
+    (need, extra, reach): (&Need, f64, f64),
     span: Span,
     quantum: f64,
     out: &mut Vec<Span>,
 ) -> u64 {
     // An obstacle that exists only part of the time (a recorded pedestrian) blocks nothing
     // outside it.
-    let Some((t0, t1)) = o.present_during(span.0, span.1) else {
+    let Some((a, b)) = o.present_during(body.t0 + span.0, body.t0 + span.1) else {
         return 0;
     };
+    let (t0, t1) = (a - body.t0, b - body.t0);
     if t0 > t1 {
         return 0;
     }
-    if body.vmax <= 0.0 {
-        if body.distance(o, u, t0) < r {
+    let r = |tau: f64| need.at(tau) + extra + reach;
+    let closing = body.vmax + need.slope();
+    if closing <= 0.0 {
+        if body.distance(o, u, t0) < r(t0) {
             push_merged(out, (t0, t1));
         }
         return 1;
     }
-    if !body.vmax.is_finite() {
+    if !closing.is_finite() {
         push_merged(out, (t0, t1));
         return 0;
     }
-    let tau = quantum / body.vmax;
+    let tau = quantum / closing;
     let (mut t, mut steps) = (t0, 0);
     while t <= t1 {
         if steps >= MAX_STEPS {
@@ -142,37 +216,49 @@ fn blocked(
             break;
         }
         let d = body.distance(o, u, t);
+        let rt = r(t);
         steps += 1;
-        if d >= r + quantum {
-            // Clear until the obstacle could have closed the gap.
-            t += (d - r) / body.vmax;
+        if d >= rt + quantum {
+            // Clear until the obstacle, and the growing need, could have closed the gap.
+            t += (d - rt) / closing;
             continue;
         }
-        let step = ((r - d) / body.vmax).max(tau);
+        // Blocked at least until the obstacle could have moved out of reach (the need only
+        // grows); a static obstacle under a growing need stays blocked.
+        let step = if body.vmax > 0.0 {
+            ((rt - d) / body.vmax).max(tau)
+        } else {
+            f64::INFINITY
+        };
         push_merged(out, (t, (t + step).min(t1)));
         t += step;
     }
     steps
 }
 
-/// Whether the robot moving straight from `a` at `t0` to `b` at `t1` stays at least `need`
-/// from every obstacle: the continuous check the judge uses, made conservative (a sub-stepped
-/// distance loses a sub-step's motion), so that the judge can only agree.
-pub(crate) fn clear(
+/// Whether the robot moving straight from `a` at `t0` to `b` at `t1` (s after `origin`) stays
+/// at least its need away from every obstacle (the need at `t1`, the largest over the move):
+/// the continuous check the judge uses, made conservative (a sub-stepped distance loses a
+/// sub-step's motion, [`SUBSTEP_MOVE`]), so that the judge can only agree.
+pub fn clear(
     obstacles: &[MovingObstacle],
-    need: f64,
+    needs: &[Need],
+    origin: f64,
     (a, b): (DVec2, DVec2),
     (t0, t1): Span,
 ) -> bool {
-    let c = Check {
-        need,
-        cap: need,
-        step: ppide_planner::SUBSTEP_MOVE,
-        conservative: true,
-    };
-    obstacles
-        .iter()
-        .all(|o| check(o, a, b, t0, t1, &c).first_below.is_none())
+    obstacles.iter().zip(needs).all(|(o, need)| {
+        let n = need.at(t1);
+        let c = Check {
+            need: n,
+            cap: n,
+            step: SUBSTEP_MOVE,
+            conservative: true,
+        };
+        check(o, a, b, origin + t0, origin + t1, &c)
+            .first_below
+            .is_none()
+    })
 }
 
 /// A block's window: obstacle `obstacle` may come near a point of the block during `span`.
@@ -184,14 +270,16 @@ struct Window {
 
 /// The lazily computed safe intervals of every vertex, and the search states they define: one
 /// state per (vertex, safe interval), numbered in the order the intervals were computed.
-pub(crate) struct Field<'a> {
+pub struct Field<'a> {
     obstacles: &'a [MovingObstacle],
+    /// The clearance the robot needs from each obstacle.
+    needs: &'a [Need],
     bodies: Vec<Body>,
     lattice: &'a Lattice,
-    /// The clearance the robot needs, m.
-    need: f64,
-    /// The clearance a lattice vertex must have, m.
-    r: f64,
+    /// The clearance a lattice vertex needs beyond the robot's: half the longest edge, m.
+    extra: f64,
+    /// The field's origin, s: interval times are seconds after it.
+    origin: f64,
     horizon: f64,
     speed: f64,
     /// How much earlier than its straight-line time from the start a vertex may matter, m.
@@ -209,26 +297,41 @@ pub(crate) struct Field<'a> {
     pub queries: u64,
 }
 
+/// What a field is computed for.
+#[derive(Debug, Clone, Copy)]
+pub struct Frame {
+    /// The absolute time of τ = 0, s (the search starts then).
+    pub origin: f64,
+    /// How far ahead intervals are computed, s after the origin: the last safe interval of a
+    /// vertex free then ends at the horizon.
+    pub horizon: f64,
+    /// The robot's top speed, m/s.
+    pub speed: f64,
+}
+
 impl<'a> Field<'a> {
-    /// The field for a robot that needs clearance `need`, with lattice vertices that need `r`,
-    /// up to `horizon` seconds.
+    /// The field for a robot that needs `needs[i]` from obstacle `i`; lattice vertices need
+    /// half the longest edge more.
     pub fn new(
         obstacles: &'a [MovingObstacle],
+        needs: &'a [Need],
         lattice: &'a Lattice,
-        (need, r): (f64, f64),
-        horizon: f64,
-        speed: f64,
+        frame: Frame,
     ) -> Field<'a> {
         let (nx, ny) = lattice.dims();
         let blocks_x = nx.div_ceil(BLOCK);
         Field {
             obstacles,
-            bodies: obstacles.iter().map(|o| Body::new(o, horizon)).collect(),
+            needs,
+            bodies: obstacles
+                .iter()
+                .map(|o| Body::new(o, frame.origin, frame.horizon))
+                .collect(),
             lattice,
-            need,
-            r,
-            horizon,
-            speed,
+            extra: 0.5 * lattice.longest_edge(),
+            origin: frame.origin,
+            horizon: frame.horizon,
+            speed: frame.speed,
             early: lattice.longest_edge(),
             blocks: vec![None; blocks_x * ny.div_ceil(BLOCK)],
             blocks_x,
@@ -238,6 +341,11 @@ impl<'a> Field<'a> {
             scratch: Vec::new(),
             queries: 0,
         }
+    }
+
+    /// The horizon, s after the origin.
+    pub fn horizon(&self) -> f64 {
+        self.horizon
     }
 
     /// The earliest time the robot can matter at a point `x` (seconds after the start), less
@@ -258,13 +366,19 @@ impl<'a> Field<'a> {
             let span = (self.earliest(centre, reach), self.horizon);
             let mut out = Vec::new();
             let mut spans = Vec::new();
-            for (k, (o, body)) in self.obstacles.iter().zip(&self.bodies).enumerate() {
+            for (k, ((o, body), need)) in self
+                .obstacles
+                .iter()
+                .zip(&self.bodies)
+                .zip(self.needs)
+                .enumerate()
+            {
                 spans.clear();
                 self.queries += blocked(
                     body,
                     o,
                     centre,
-                    self.r + reach,
+                    (need, self.extra, reach),
                     span,
                     BLOCK_QUANTUM,
                     &mut spans,
@@ -303,7 +417,7 @@ impl<'a> Field<'a> {
                         &self.bodies[k],
                         &self.obstacles[k],
                         u,
-                        self.r,
+                        (&self.needs[k], self.extra, 0.0),
                         span,
                         QUANTUM,
                         &mut blocked_spans,
@@ -311,12 +425,12 @@ impl<'a> Field<'a> {
                 }
             }
             None if v == self.lattice.start() => {
-                for (o, body) in self.obstacles.iter().zip(&self.bodies) {
+                for ((o, body), need) in self.obstacles.iter().zip(&self.bodies).zip(self.needs) {
                     self.queries += blocked(
                         body,
                         o,
                         u,
-                        self.need,
+                        (need, 0.0, 0.0),
                         (from, self.horizon),
                         QUANTUM,
                         &mut blocked_spans,
@@ -358,7 +472,7 @@ impl<'a> Field<'a> {
     /// it needs from every obstacle ([`clear`]).
     pub fn edge_clear(&mut self, a: DVec2, b: DVec2, t0: f64, t1: f64) -> bool {
         self.queries += self.obstacles.len() as u64;
-        clear(self.obstacles, self.need, (a, b), (t0, t1))
+        clear(self.obstacles, self.needs, self.origin, (a, b), (t0, t1))
     }
 
     /// States defined so far.
@@ -370,6 +484,65 @@ impl<'a> Field<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_need_through_knots_never_decreases_and_holds_outside_them() {
+        let n = Need::through(&[(0.0, 0.5), (1.0, 0.7), (2.0, 0.6), (4.0, 1.1)]).unwrap();
+        assert_eq!(n.at(-1.0), 0.5);
+        assert!((n.at(0.5) - 0.6).abs() < 1e-12);
+        assert_eq!(n.at(2.0), 0.7);
+        assert!((n.at(3.0) - 0.9).abs() < 1e-12);
+        assert_eq!(n.at(9.0), 1.1);
+        assert!((n.slope() - 0.2).abs() < 1e-12);
+        assert_eq!(n.most(), 1.1);
+        assert!(Need::through(&[]).is_none());
+        assert!(Need::through(&[(1.0, 0.5), (1.0, 0.6)]).is_none());
+        assert_eq!(Need::constant(0.3).slope(), 0.0);
+    }
+
+    #[test]
+    fn a_growing_need_blocks_a_static_obstacle_from_when_it_reaches_it() {
+        // A wall 1 m away; the need grows from 0.5 m at τ = 0 to 1.5 m at τ = 2: it reaches
+        // 1 m at τ = 1, and the point stays blocked from then on.
+        let wall = Obstacle::Linear(Segment::new(v(1., -5.), v(1., 5.)).unwrap());
+        let o = MovingObstacle::new(wall, Motion::new(Trajectory::Static));
+        let body = Body::new(&o, 0.0, 10.0);
+        let need = Need::through(&[(0.0, 0.5), (2.0, 1.5)]).unwrap();
+        let mut out = Vec::new();
+        blocked(
+            &body,
+            &o,
+            v(0., 0.),
+            (&need, 0.0, 0.0),
+            (0.0, 10.0),
+            QUANTUM,
+            &mut out,
+        );
+        assert_eq!(out.len(), 1, "{out:?}");
+        assert!(out[0].0 <= 1.0 && out[0].0 > 1.0 - 3.0 * QUANTUM, "{out:?}");
+        assert_eq!(out[0].1, 10.0);
+    }
+
+    #[test]
+    fn a_field_later_in_time_sees_the_obstacle_where_it_is_then() {
+        // The wall moving right at 1 m/s, seen from t = 3: at τ = 0 it is at x = 3, so the point
+        // (5, 5) is within 0.5 m of it for τ in (1.5, 2.5).
+        let o = wall_moving_right();
+        let body = Body::new(&o, 3.0, 100.0);
+        let mut out = Vec::new();
+        let half = Need::constant(0.5);
+        blocked(
+            &body,
+            &o,
+            v(5., 5.),
+            (&half, 0.0, 0.0),
+            (0.0, 20.0),
+            QUANTUM,
+            &mut out,
+        );
+        assert_eq!(out.len(), 1, "{out:?}");
+        assert!(out[0].0 <= 1.5 && out[0].0 > 1.5 - 2.0 * QUANTUM, "{out:?}");
+    }
     use ppide_geometry::{Polygon, Segment, Workspace};
     use ppide_motion::{Motion, Trajectory};
 
@@ -391,11 +564,20 @@ mod tests {
     #[test]
     fn blocked_times_cover_the_true_ones_and_little_more() {
         let o = wall_moving_right();
-        let body = Body::new(&o, 100.0);
+        let body = Body::new(&o, 0.0, 100.0);
         let mut out = Vec::new();
         // The point (5, 5) is within 0.5 m of the wall for t in (4.5, 5.5); the stepping
         // overshoots by at most a quantum and the step that proves the gap.
-        blocked(&body, &o, v(5., 5.), 0.5, (0.0, 20.0), QUANTUM, &mut out);
+        let half = Need::constant(0.5);
+        blocked(
+            &body,
+            &o,
+            v(5., 5.),
+            (&half, 0.0, 0.0),
+            (0.0, 20.0),
+            QUANTUM,
+            &mut out,
+        );
         assert_eq!(out.len(), 1, "{out:?}");
         let (a, b) = out[0];
         assert!(a <= 4.5 && a > 4.5 - 2.0 * QUANTUM, "{a}");
@@ -405,9 +587,18 @@ mod tests {
     #[test]
     fn an_obstacle_blocks_only_while_it_exists() {
         let o = wall_moving_right().present_only(5.2, 100.0);
-        let body = Body::new(&o, 100.0);
+        let body = Body::new(&o, 0.0, 100.0);
         let mut out = Vec::new();
-        blocked(&body, &o, v(5., 5.), 0.5, (0.0, 20.0), QUANTUM, &mut out);
+        let half = Need::constant(0.5);
+        blocked(
+            &body,
+            &o,
+            v(5., 5.),
+            (&half, 0.0, 0.0),
+            (0.0, 20.0),
+            QUANTUM,
+            &mut out,
+        );
         assert_eq!(out.len(), 1, "{out:?}");
         assert_eq!(out[0].0, 5.2);
         assert!(out[0].1 >= 5.5, "{out:?}");
@@ -419,13 +610,13 @@ mod tests {
             Polygon::new(vec![v(-3., -0.1), v(3., -0.1), v(3., 0.1), v(-3., 0.1)]).unwrap(),
         );
         let o = MovingObstacle::new(bar, Motion::new(Trajectory::Static).with_spin(1.0));
-        let body = Body::new(&o, 10.0);
+        let body = Body::new(&o, 0.0, 10.0);
         let mut out = Vec::new();
         blocked(
             &body,
             &o,
             v(0., 2.),
-            0.3,
+            (&Need::constant(0.3), 0.0, 0.0),
             (0.0, 2.0 * std::f64::consts::PI),
             QUANTUM,
             &mut out,
@@ -453,7 +644,14 @@ mod tests {
         )
         .unwrap();
         let obstacles = [wall_moving_right()];
-        let mut field = Field::new(&obstacles, &lattice, (0.5, 0.5), 30.0, 1.0);
+        // Need 0.5 - half an edge, so that a lattice point needs 0.5 m.
+        let needs = [Need::constant(0.5 - 0.5 * lattice.longest_edge())];
+        let frame = Frame {
+            origin: 0.0,
+            horizon: 30.0,
+            speed: 1.0,
+        };
+        let mut field = Field::new(&obstacles, &needs, &lattice, frame);
         // The lattice point (5, 5): column 10, row 10. The robot cannot be there before 5 s
         // less one longest edge (0.707 m at 1 m/s), so its intervals start then; the wall
         // passes from 4.5 s to 5.5 s.
@@ -466,10 +664,11 @@ mod tests {
             "{spans:?}"
         );
         assert!(spans[1].0 >= 5.5 && spans[1].1 == 30.0, "{spans:?}");
-        // The start's intervals begin at 0, but the wall stands on it then.
+        // The start's intervals begin at 0, but the wall stands on it then, until it is the
+        // robot's own need away.
         let start = lattice.start();
         let (first, spans) = field.safe(start);
-        assert!(spans[0].0 >= 0.5, "{spans:?}");
+        assert!(spans[0].0 >= needs[0].most(), "{spans:?}");
         assert_eq!((first, field.owner(2)), (2, start));
         assert_eq!(field.states(), 3);
     }

@@ -9,20 +9,57 @@
 //! the search is exact in time. The joins of the start and the goal to the lattice are checked
 //! continuously instead (`Field::edge_clear`), for departures every [`JOIN_STEP`] seconds from
 //! the earliest: the start then only needs the robot's own clearance while it waits, and the
-//! goal none. The search returns the earliest arrival at the goal on the lattice (the
-//! heuristic, the straight-line distance over v0, is consistent).
+//! goal none.
+//!
+//! Two targets ([`Target`]). To the goal, the search returns the earliest arrival at the goal
+//! on the lattice (the heuristic, the straight-line distance over v0, is consistent): the
+//! space-time reference. To a horizon, it returns the trajectory that minimises the estimated
+//! arrival: the time at which it can stand still until the horizon (or reach the goal) plus a
+//! [`Guide`]'s time to go from where it ends, the receding-horizon planner of the loop. Every
+//! state whose safe interval runs to the field's horizon may end the plan there; the guide's
+//! `estimate` is the heuristic and its `finish` (never below the estimate) the cost of ending,
+//! so A* stays exact for this objective.
 
 use crate::field::Field;
 use crate::lattice::{Lattice, Vertex};
+use ppide_geometry::DVec2;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+/// How far from the goal the robot is, beyond what the search sees: the receding-horizon
+/// planner's guide (from the static route).
+pub trait Guide {
+    /// A lower bound on the seconds from `x` to the goal, consistent: never more than the time
+    /// straight to a point `y` at v0 plus `estimate(y)`.
+    fn estimate(&self, x: DVec2) -> f64;
+    /// The seconds to the goal from `x` if the plan ends there (at least `estimate(x)`); `None`
+    /// where a plan may not end (no route from there).
+    fn finish(&self, x: DVec2) -> Option<f64>;
+}
+
+/// What the search looks for.
+#[derive(Clone, Copy)]
+pub enum Target<'g> {
+    /// The goal vertex, as early as possible.
+    Goal,
+    /// The best trajectory until `at` seconds (after the field's origin) by the guide's
+    /// estimate of the arrival.
+    Horizon {
+        /// The horizon, s: a plan ends standing still at a vertex free until the field's
+        /// horizon (which should be a move later), waiting there until `at` if it is early.
+        at: f64,
+        /// The time to go beyond it.
+        guide: &'g dyn Guide,
+    },
+}
+
 /// How a search ended.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) enum Outcome {
+pub enum Outcome {
     /// The vertices passed, with the time the robot leaves the previous one and the time it
-    /// arrives (the start's arrival is 0).
-    Found(Vec<Hop>),
+    /// arrives (the start's arrival is 0). To a horizon, the robot then waits at the last one
+    /// until the horizon (unless it is the goal); the estimated arrival is given.
+    Found(Vec<Hop>, f64),
     /// The start is not safe at t = 0.
     StartBlocked,
     /// No state reaches the goal within the horizon.
@@ -33,7 +70,8 @@ pub(crate) enum Outcome {
 
 /// One vertex of the solution.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Hop {
+pub struct Hop {
+    /// The vertex.
     pub vertex: Vertex,
     /// When the robot left the previous vertex (0 for the start).
     pub depart: f64,
@@ -49,11 +87,20 @@ pub const MAX_JOIN_TRIALS: usize = 500;
 
 /// The bounds on one search.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Bounds {
+pub struct Bounds {
+    /// No state later than this, s (to the goal: none that could not reach it by then).
     pub horizon: f64,
+    /// The most states expanded.
     pub max_expansions: usize,
+    /// The most states created.
     pub max_states: usize,
+    /// Nothing whose estimated arrival exceeds this is explored (a plan already in hand, such
+    /// as last round's, that the search need only beat); infinity for none.
+    pub ceiling: f64,
 }
+
+/// Marks a heap entry that ends the plan (to a horizon) rather than a state to expand.
+const END: u32 = 1 << 31;
 
 /// The search's bookkeeping, indexed by state.
 #[derive(Default)]
@@ -83,15 +130,46 @@ fn key(f: f64, g: f64, state: u32) -> Key {
     Reverse((f.to_bits(), u64::MAX - g.to_bits(), state))
 }
 
+/// The heuristic and the pruning rule of a target.
+struct Aim<'g> {
+    target: Target<'g>,
+    goal: DVec2,
+    speed: f64,
+    horizon: f64,
+}
+
+impl Aim<'_> {
+    fn h(&self, x: DVec2) -> f64 {
+        match self.target {
+            Target::Goal => x.distance(self.goal) / self.speed,
+            Target::Horizon { guide, .. } => guide.estimate(x),
+        }
+    }
+
+    /// Whether a state reached at `arrive` with heuristic `h` is past the bound.
+    fn beyond(&self, arrive: f64, h: f64) -> bool {
+        match self.target {
+            Target::Goal => arrive + h > self.horizon,
+            Target::Horizon { .. } => arrive > self.horizon,
+        }
+    }
+}
+
 /// Runs the search; also returns the expansions made.
-pub(crate) fn search(
+pub fn search(
     field: &mut Field<'_>,
     lattice: &Lattice,
     speed: f64,
     bounds: Bounds,
+    target: Target<'_>,
 ) -> (Outcome, usize) {
-    let goal = lattice.position(lattice.goal());
-    let h = |v: Vertex| lattice.position(v).distance(goal) / speed;
+    let aim = Aim {
+        target,
+        goal: lattice.position(lattice.goal()),
+        speed,
+        horizon: bounds.horizon,
+    };
+    let h = |v: Vertex| aim.h(lattice.position(v));
     let (s0, spans) = field.safe(lattice.start());
     if spans.first().is_none_or(|s| s.0 > 0.0) {
         return (Outcome::StartBlocked, 0);
@@ -103,7 +181,15 @@ pub(crate) fn search(
     open.push(key(h(lattice.start()), 0.0, s0));
     let mut expansions = 0;
     let mut next = Vec::new();
-    while let Some(Reverse((_, _, s))) = open.pop() {
+    while let Some(Reverse((f, _, entry))) = open.pop() {
+        if entry & END != 0 {
+            let s = entry & !END;
+            return (
+                Outcome::Found(unwind(field, &book, s), f64::from_bits(f)),
+                expansions,
+            );
+        }
+        let s = entry;
         if std::mem::replace(&mut book.closed[s as usize], true) {
             continue;
         }
@@ -112,24 +198,31 @@ pub(crate) fn search(
             return (Outcome::Limit, expansions);
         }
         let v = field.owner(s);
+        let g = book.g[s as usize];
         if v == lattice.goal() {
-            return (Outcome::Found(unwind(field, &book, s)), expansions);
+            return (Outcome::Found(unwind(field, &book, s), g), expansions);
+        }
+        if let Target::Horizon { at, guide } = target
+            && field.interval(s).1 >= field.horizon()
+            && let Some(rest) = guide.finish(lattice.position(v))
+        {
+            let end = g.max(at) + rest;
+            if end <= bounds.ceiling {
+                open.push(key(end, g, s | END));
+            }
+            if g >= at {
+                continue;
+            }
         }
         lattice.neighbours(v, &mut next);
         for &(w, len) in &next {
             let edge = (s, w, len / speed);
+            let ceiling = (h(w), bounds.ceiling);
             if lattice.coords(v).is_some() && lattice.coords(w).is_some() {
-                expand(field, &mut book, &mut open, edge, h(w), bounds.horizon);
+                expand(field, &mut book, &mut open, edge, ceiling, &aim);
             } else {
                 let ends = (lattice.position(v), lattice.position(w));
-                join(
-                    field,
-                    &mut book,
-                    &mut open,
-                    edge,
-                    ends,
-                    (h(w), bounds.horizon),
-                );
+                join(field, &mut book, &mut open, edge, ends, ceiling, &aim);
             }
         }
     }
@@ -142,8 +235,8 @@ fn expand(
     book: &mut Book,
     open: &mut BinaryHeap<Key>,
     (s, w, tau): (u32, Vertex, f64),
-    hw: f64,
-    horizon: f64,
+    (hw, ceiling): (f64, f64),
+    aim: &Aim<'_>,
 ) {
     let (t, b) = (book.g[s as usize], field.interval(s).1);
     let half = 0.5 * tau;
@@ -158,7 +251,7 @@ fn expand(
             break;
         }
         let arrive = depart + tau;
-        if arrive + hw > horizon {
+        if aim.beyond(arrive, hw) || arrive + hw > ceiling {
             break;
         }
         let i = state as usize;
@@ -188,8 +281,9 @@ fn join(
     book: &mut Book,
     open: &mut BinaryHeap<Key>,
     (s, w, tau): (u32, Vertex, f64),
-    (a, b): (ppide_geometry::DVec2, ppide_geometry::DVec2),
-    (hw, horizon): (f64, f64),
+    (a, b): (DVec2, DVec2),
+    (hw, ceiling): (f64, f64),
+    aim: &Aim<'_>,
 ) {
     let (t, end) = (book.g[s as usize], field.interval(s).1);
     let (first, count) = usable_intervals(field, w, t + tau);
@@ -198,7 +292,7 @@ fn join(
         let (a2, b2) = field.interval(state);
         let i = state as usize;
         let earliest = t.max(a2 - tau);
-        if earliest > end || earliest + tau + hw > horizon {
+        if earliest > end || aim.beyond(earliest + tau, hw) || earliest + tau + hw > ceiling {
             break;
         }
         if book.closed[i] || book.g[i] <= earliest + tau {

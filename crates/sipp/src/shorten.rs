@@ -6,20 +6,37 @@
 //! When no jump is clear it waits and follows the lattice trajectory's next piece. Every time
 //! stays at or ahead of the lattice schedule, so the arrival never gets later.
 
-use crate::field::clear;
+use crate::field::{Need, clear};
 use ppide_geometry::DVec2;
 use ppide_motion::MovingObstacle;
 
 /// How many samples ahead a jump may reach (besides the goal, which is always tried).
 pub const LOOKAHEAD: usize = 48;
 
-/// The shortened samples of `s` (a valid trajectory for clearance `need` at `speed`).
-pub(crate) fn shorten(
-    obstacles: &[MovingObstacle],
-    need: f64,
-    speed: f64,
-    s: &[(f64, DVec2)],
-) -> Vec<(f64, DVec2)> {
+/// What a trajectory is checked against: the obstacles, the clearance needed from each, the
+/// time its samples count from, and the robot's top speed.
+#[derive(Clone, Copy)]
+pub struct Among<'a> {
+    /// The obstacles.
+    pub obstacles: &'a [MovingObstacle],
+    /// The clearance needed from each.
+    pub needs: &'a [Need],
+    /// The absolute time of τ = 0, s.
+    pub origin: f64,
+    /// v0, m/s.
+    pub speed: f64,
+}
+
+/// The shortened samples of `s` (a valid trajectory among `among`). When the last sample is the
+/// goal, arriving there early ends the run; otherwise (`ends_at_goal` false: a plan to a
+/// horizon) the robot must also stand clear at the last position until the last sample's time.
+pub fn shorten(among: Among<'_>, s: &[(f64, DVec2)], ends_at_goal: bool) -> Vec<(f64, DVec2)> {
+    let Among {
+        obstacles,
+        needs,
+        origin,
+        speed,
+    } = among;
     let last = s.len() - 1;
     let mut out = vec![s[0]];
     // At sample k's position at time t <= s[k].0, free to wait there until s[k].0.
@@ -33,8 +50,9 @@ pub(crate) fn shorten(
             let arrive = t + from.distance(to) / speed;
             let useful = to != from && arrive <= due;
             let fits = useful
-                && clear(obstacles, need, (from, to), (t, arrive))
-                && (j == last || clear(obstacles, need, (to, to), (arrive, due)));
+                && clear(obstacles, needs, origin, (from, to), (t, arrive))
+                && ((j == last && ends_at_goal)
+                    || clear(obstacles, needs, origin, (to, to), (arrive, due)));
             fits.then_some((j, arrive))
         });
         match jump {

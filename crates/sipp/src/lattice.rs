@@ -61,11 +61,11 @@ impl Moves {
 
 /// A vertex of the search graph: a lattice point's index, or [`Lattice::start`] or
 /// [`Lattice::goal`].
-pub(crate) type Vertex = u32;
+pub type Vertex = u32;
 
 /// The lattice and its two special vertices.
 #[derive(Debug, Clone)]
-pub(crate) struct Lattice {
+pub struct Lattice {
     origin: DVec2,
     cell: f64,
     nx: usize,
