@@ -42,12 +42,14 @@ pub struct LoopArgs {
     /// pose).
     #[arg(long, value_parser = parse_forecast, default_value = "bp")]
     predictor: Forecast,
-    /// The safety mode: timed (check every candidate motion over the horizon), swept or
-    /// snapshot (the paper: plan against the predicted poses and follow the plan).
-    #[arg(long, default_value_t = Safety::Timed)]
+    /// The safety mode: receding (plan the next --lookahead seconds in space-time among the
+    /// predictions, check it, fall back to timed), timed (check every candidate motion over the
+    /// horizon), swept or snapshot (the paper: plan against the predicted poses and follow the
+    /// plan).
+    #[arg(long, default_value_t = Safety::Receding)]
     safety: Safety,
     /// Clearance beyond the robot's radius held against predicted obstacles, m (default:
-    /// 0.1 in timed mode, 0 in the paper's modes).
+    /// 0.1 in the receding and timed modes, 0 in the paper's modes).
     #[arg(long)]
     margin: Option<f64>,
     /// Standard deviation of Gaussian noise added to the sensed obstacle positions, m.
@@ -59,6 +61,9 @@ pub struct LoopArgs {
     /// Rounds the predictions, swept regions and timed check look ahead (2 to 10).
     #[arg(long, default_value_t = ppide_planner::DEFAULT_HORIZON)]
     horizon: usize,
+    /// Seconds the receding mode plans ahead in space-time (0.5 to 30).
+    #[arg(long, default_value_t = ppide_planner::DEFAULT_LOOKAHEAD)]
+    lookahead: f64,
     /// Smooth PPIDE's path every round.
     #[arg(long)]
     smooth: bool,
@@ -140,6 +145,9 @@ impl LoopArgs {
         if !(2..=10).contains(&self.horizon) {
             return Err(Failure::input("horizon: must be from 2 to 10 rounds"));
         }
+        if !(0.5..=30.0).contains(&self.lookahead) {
+            return Err(Failure::input("lookahead: must be from 0.5 to 30 seconds"));
+        }
         let mut cfg = match planner {
             // The reference is no round planner: `reference_settings` configures it.
             DynPlanner::Spacetime => {
@@ -168,6 +176,7 @@ impl LoopArgs {
         cfg.sensor_noise = metres("sensor-noise", self.sensor_noise)?;
         cfg.noise_seed = self.noise_seed;
         cfg.horizon = self.horizon;
+        cfg.lookahead = self.lookahead;
         Ok(cfg)
     }
 }

@@ -412,7 +412,7 @@ fn default_dynamic(strip: &str, replay: &str) -> Result<(), Failure> {
     )?;
     out!("");
     out!(
-        "dynamic default (the same obstacles moving; PPIDE, BP, timed safety): reached {}, {} rounds, {:.1} s, R = {}, {} collisions, min clearance {} m",
+        "dynamic default (the same obstacles moving; PPIDE, BP, receding-horizon safety): reached {}, {} rounds, {:.1} s, R = {}, {} collisions, min clearance {} m",
         report.reached,
         report.rounds,
         report.travel_time,

@@ -254,6 +254,26 @@ fn with_escape(motion: &TimedPath, escape: Option<TimedPath>) -> TimedPath {
     TimedPath::from_samples(samples)
 }
 
+/// A motion the robot may take as it is: predicted clear over its whole span, and recoverable
+/// (some escape from its end stays clear until `lookout.until`). Returns its verdict and the
+/// motion followed by that escape; `None` when it is not both.
+pub fn take_as_is(
+    motion: &TimedPath,
+    futures: &[MovingObstacle],
+    reach: &[Reach],
+    needs: &Needs,
+    lookout: &Lookout,
+    budget: &mut Budget,
+) -> Option<(Verdict, TimedPath)> {
+    let v = evaluate(motion, futures, reach, needs, budget);
+    let (until, end) = motion.end();
+    if !v.safe(until) {
+        return None;
+    }
+    let (lasting, way_out) = escape(end, until, futures, reach, needs, lookout, budget);
+    (lasting >= lookout.until).then(|| (v, with_escape(motion, way_out)))
+}
+
 /// The choice among the candidates.
 ///
 /// A candidate is *safe* when it is predicted clear of every obstacle, by the clearances

@@ -36,6 +36,9 @@ enum Region {
     OneRound,
     /// Its predicted pose at the end of the round.
     Predicted,
+    /// Its predicted pose at the end of the predictions given (the receding mode's route looks
+    /// beyond its lookahead, where the obstacle will be then).
+    Last,
     /// Its sensed pose now.
     Sensed,
     /// Its sensed pose now, grown by less: by as much as leaves the robot and the goal free
@@ -54,13 +57,19 @@ fn region_kinds(safety: Safety, delta: f64, horizon: usize) -> Vec<(Region, bool
             vec![(Region::Predicted, true), (Region::Predicted, false)]
         }
         Safety::Snapshot => vec![(Region::Predicted, false)],
+        Safety::Receding => vec![
+            (Region::Last, true),
+            (Region::Sensed, true),
+            (Region::Shrunk, true),
+            (Region::Dropped, false),
+        ],
         Safety::Swept | Safety::Timed => {
             let mut kinds = vec![(Region::Horizon, true)];
             if horizon > 1 {
                 kinds.push((Region::OneRound, true));
             }
             kinds.push((Region::Predicted, true));
-            if safety == Safety::Timed {
+            if safety.checks_in_time() {
                 kinds.push((Region::Sensed, true));
                 kinds.push((Region::Shrunk, true));
                 kinds.push((Region::Dropped, false));
@@ -109,6 +118,7 @@ fn region(
         }
         Region::OneRound => swept::swept(o, now, ahead[0]),
         Region::Predicted => o.at_pose(ahead[0]),
+        Region::Last => o.at_pose(ahead[ahead.len() - 1]),
         Region::Sensed => o.at_pose(now),
         Region::Dropped => return Vec::new(),
     };

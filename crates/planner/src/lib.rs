@@ -42,6 +42,7 @@ mod cspace;
 mod forecast;
 pub mod judge;
 mod ppide;
+pub mod receding;
 mod sense;
 pub mod swept;
 mod timed;
@@ -70,6 +71,10 @@ pub const DEFAULT_MARGIN: f64 = 0.1;
 /// The default horizon of the timed check and the swept regions, rounds.
 pub const DEFAULT_HORIZON: usize = 2;
 
+/// The default lookahead of the receding-horizon planner, s: how far ahead it plans in
+/// space-time every round (chosen by measurement: docs/dynamic.md).
+pub const DEFAULT_LOOKAHEAD: f64 = 4.0;
+
 /// One simulation's settings.
 #[derive(Clone)]
 pub struct SimConfig {
@@ -89,6 +94,8 @@ pub struct SimConfig {
     pub noise_seed: u64,
     /// Rounds the predictions, the swept regions and the timed check look ahead (at least 2).
     pub horizon: usize,
+    /// Seconds the receding-horizon planner plans ahead (`receding` mode).
+    pub lookahead: f64,
 }
 
 impl std::fmt::Debug for SimConfig {
@@ -100,17 +107,19 @@ impl std::fmt::Debug for SimConfig {
             .field("margin", &self.margin)
             .field("sensor_noise", &self.sensor_noise)
             .field("horizon", &self.horizon)
+            .field("lookahead", &self.lookahead)
             .finish()
     }
 }
 
 impl SimConfig {
-    /// PPIDE (the paper's search every round) in timed mode with the default margin.
+    /// PPIDE (the paper's search every round) in the default mode (`receding`) with the default
+    /// margin.
     pub fn ppide(forecast: Forecast) -> SimConfig {
         SimConfig::with_planner(Arc::new(PaperSearch { smooth: false }), "ppide", forecast)
     }
 
-    /// Any planner in the loop, timed mode, default margin: grid A* (the paper's baseline,
+    /// Any planner in the loop, default mode and margin: grid A* (the paper's baseline,
     /// crate ppide-astar) is `SimConfig::with_planner(Arc::new(GridAstar::default()), "astar",
     /// forecast)`.
     pub fn with_planner(
@@ -122,18 +131,19 @@ impl SimConfig {
             planner,
             label: label.to_string(),
             forecast,
-            safety: Safety::Timed,
+            safety: Safety::Receding,
             margin: DEFAULT_MARGIN,
             sensor_noise: 0.0,
             noise_seed: 1,
             horizon: DEFAULT_HORIZON,
+            lookahead: DEFAULT_LOOKAHEAD,
         }
     }
 
     /// The same with another safety mode; the paper's modes get no margin.
     pub fn safety(mut self, safety: Safety) -> SimConfig {
         self.safety = safety;
-        if safety != Safety::Timed {
+        if !safety.checks_in_time() {
             self.margin = 0.0;
         }
         self

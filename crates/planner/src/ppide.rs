@@ -3,18 +3,20 @@
 //! in order.
 
 use crate::candidates::{Candidate, Setting, candidates};
-use crate::choose::{Lookout, Needs, Verdict, choose, reaches};
+use crate::choose::{Budget, Lookout, Needs, Verdict, choose, reaches, take_as_is};
 use crate::cspace::{PLAN_EXTRA, PlanningWorld, planning_world};
 use crate::forecast::Forecaster;
+use crate::receding::{Ahead, RouteGuide, plan_ahead};
 use crate::sense::Sensor;
 use crate::timed::{TimedPath, advance};
 use crate::uncertainty::PredictionErrors;
 use crate::{Controller, Decision, RoundRecord, SimConfig};
 use ppide_geometry::path_length;
-use ppide_geometry::{DVec2, World};
+use ppide_geometry::{DVec2, Workspace, World};
 use ppide_motion::{MovingObstacle, Pose, Trajectory};
 use ppide_scene::DynamicProblem;
 use ppide_search::Plan;
+use ppide_sipp::Guide;
 use ppide_trace::Safety;
 use std::time::Instant;
 
@@ -60,8 +62,10 @@ pub struct RoundPlanner {
     forecaster: Forecaster,
     /// What is left of last round's plan, for the hysteresis.
     remaining: Option<Vec<DVec2>>,
-    /// Last round's chosen motion over the horizon (timed mode).
+    /// Last round's chosen motion over the horizon (timed mode), followed by its escape.
     previous: Option<TimedPath>,
+    /// Last round's receding-horizon trajectory, when it was taken (the warm start).
+    planned: Option<TimedPath>,
     /// The robot's earlier positions, oldest first.
     trail: Vec<DVec2>,
     /// How wrong the predictions have been, per obstacle.
@@ -84,16 +88,32 @@ struct Predictions {
 impl RoundPlanner {
     /// A controller for a problem with `n` obstacles.
     pub fn new(cfg: SimConfig, n: usize) -> RoundPlanner {
-        let cfg_horizon = cfg.horizon;
         RoundPlanner {
             sensor: Sensor::new(cfg.sensor_noise, cfg.noise_seed),
             forecaster: Forecaster::new(cfg.forecast, n),
+            errors: PredictionErrors::new(n, cfg.horizon),
             cfg,
             remaining: None,
             previous: None,
+            planned: None,
             trail: Vec::new(),
-            errors: PredictionErrors::new(n, cfg_horizon),
             round: 0,
+        }
+    }
+
+    /// Rounds of lead the predictions must cover before the lookout: the timed check's
+    /// horizon, and in `receding` mode at least the lookahead.
+    fn lead_rounds(&self, round: f64) -> usize {
+        match self.cfg.safety {
+            Safety::Receding => {
+                let by_time = (self.cfg.lookahead / round).ceil();
+                if by_time > self.cfg.horizon as f64 {
+                    (by_time as usize).min(crate::receding::MAX_LEAD_ROUNDS)
+                } else {
+                    self.cfg.horizon
+                }
+            }
+            _ => self.cfg.horizon,
         }
     }
 
@@ -101,7 +121,7 @@ impl RoundPlanner {
     /// (at least [`NEED_FLOOR`] in timed mode).
     fn need(&self, problem: &DynamicProblem) -> f64 {
         let need = problem.radius + self.cfg.margin;
-        if self.cfg.safety == Safety::Timed {
+        if self.cfg.safety.checks_in_time() {
             need.max(NEED_FLOOR)
         } else {
             need
@@ -112,7 +132,7 @@ impl RoundPlanner {
     /// need plus the obstacle's recent prediction error at that lead.
     fn needs(&self, problem: &DynamicProblem, t: f64) -> Needs {
         let need = self.need(problem);
-        let leads = self.cfg.horizon + self.lookout_rounds(problem.round);
+        let leads = self.lead_rounds(problem.round) + self.lookout_rounds(problem.round);
         Needs {
             t,
             round: problem.round,
@@ -133,7 +153,7 @@ impl RoundPlanner {
     fn growth(&self, problem: &DynamicProblem) -> Vec<f64> {
         let need = self.need(problem);
         match self.cfg.safety {
-            Safety::Timed => (0..problem.obstacles.len())
+            Safety::Timed | Safety::Receding => (0..problem.obstacles.len())
                 .map(|i| {
                     let e = self.errors.extra(i, self.cfg.horizon);
                     need + e.last().copied().unwrap_or(0.0) + PLAN_EXTRA
@@ -146,7 +166,7 @@ impl RoundPlanner {
     /// Rounds beyond the horizon the timed mode predicts, to tell durable candidates: at least
     /// [`LOOKOUT`] rounds and [`LOOKOUT_SECONDS`], at most [`MAX_LOOKOUT`] rounds.
     fn lookout_rounds(&self, round: f64) -> usize {
-        if self.cfg.safety != Safety::Timed {
+        if !self.cfg.safety.checks_in_time() {
             return 0;
         }
         let by_time = (LOOKOUT_SECONDS / round).ceil();
@@ -159,14 +179,18 @@ impl RoundPlanner {
 
     /// Stage 1 and 2: sense the poses, predict them over the horizon.
     fn sense_and_predict(&mut self, p: &DynamicProblem, t: f64) -> Predictions {
+        if self.round == 0 {
+            // The leads measured depend on the round length, known only now.
+            self.errors = PredictionErrors::new(p.obstacles.len(), self.lead_rounds(p.round));
+        }
         let (sensed, present) = self.sensor.sense(&p.obstacles, t);
         let reach: Vec<f64> = p.obstacles.iter().map(|o| o.reach()).collect();
         self.errors.observe(self.round, &sensed, &present, &reach);
         self.forecaster.sense_present(&sensed, &present);
         let clock = Instant::now();
-        let steps = self.cfg.horizon + self.lookout_rounds(p.round);
+        let steps = self.lead_rounds(p.round) + self.lookout_rounds(p.round);
         let mut ahead = self.forecaster.predict(&p.obstacles, t, p.round, steps);
-        let implausible = if self.cfg.safety == Safety::Timed {
+        let implausible = if self.cfg.safety.checks_in_time() {
             self.forecaster.screen(&mut ahead, &reach, p.round)
         } else {
             0
@@ -265,6 +289,74 @@ impl RoundPlanner {
         (executed, verdict)
     }
 
+    /// Stage 5, `receding` mode: the space-time plan over the lookahead (warm-started from last
+    /// round's), taken when the timed check finds it clear over its span and recoverable after;
+    /// otherwise the timed candidates (`choose_motion`).
+    fn receding_motion(
+        &mut self,
+        p: &DynamicProblem,
+        pred: &Predictions,
+        world: &World,
+        plan: Option<&Plan>,
+        t: f64,
+        pos: DVec2,
+    ) -> (TimedPath, bool) {
+        let futures: Vec<MovingObstacle> =
+            self.forecaster
+                .futures(&p.obstacles, &pred.sensed, &pred.ahead, t, p.round);
+        let needs = self.needs(p, t);
+        let guide = RouteGuide::new(plan.map(|pl| pl.path.as_slice()), p.goal, world, p.speed);
+        let end = t + self.cfg.lookahead;
+        let lookout = Lookout {
+            until: end + self.lookout_rounds(p.round) as f64 * p.round,
+            speed: p.speed,
+            workspace: p.workspace,
+        };
+        let reach = reaches(&futures, t, lookout.until);
+        let mut budget = Budget::new();
+        let warm = self.planned.take().and_then(|prev| {
+            let tail = still_on(&prev, t, pos, &p.workspace)?.hold_until(end);
+            let taken = take_as_is(&tail, &futures, &reach, &needs, &lookout, &mut budget)?;
+            let cost = (end - t) + guide.finish(tail.end().1)?;
+            Some((tail, taken, cost))
+        });
+        let ahead = Ahead {
+            futures: &futures,
+            needs: &needs,
+            workspace: &p.workspace,
+            pos,
+            t,
+            goal: p.goal,
+            speed: p.speed,
+            lookahead: self.cfg.lookahead,
+        };
+        let ceiling = warm.as_ref().map_or(f64::INFINITY, |w| w.2);
+        let fresh = plan_ahead(&ahead, &guide, ceiling).and_then(|planned| {
+            let taken = take_as_is(
+                &planned.motion,
+                &futures,
+                &reach,
+                &needs,
+                &lookout,
+                &mut budget,
+            )?;
+            Some((planned.motion, taken))
+        });
+        let chosen = fresh.or_else(|| warm.map(|(tail, taken, _)| (tail, taken)));
+        match chosen {
+            Some((motion, (_, plan_b))) => {
+                let executed = motion.between(t, t + p.round).clamped(&p.workspace);
+                self.planned = Some(motion);
+                self.previous = Some(plan_b.clamped(&p.workspace));
+                (executed, false)
+            }
+            None => {
+                let (m, v) = self.choose_motion(p, pred, world, plan, t, pos);
+                (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
+            }
+        }
+    }
+
     /// Whether the robot can never arrive: no plan now, and nothing can change before the time
     /// limit (every obstacle stands still, and none appears or disappears). A presence window
     /// that opens or closes later is a change: the way may open then.
@@ -303,24 +395,31 @@ impl Controller for RoundPlanner {
         let pred = self.sense_and_predict(p, t);
         let clock = Instant::now();
         let growth = self.growth(p);
+        // The planning world's predictions: the swept modes' horizon, or, for the receding
+        // mode's route, the lookahead (its obstacles stand where they will be after it).
+        let leads = match self.cfg.safety {
+            Safety::Receding => self.lead_rounds(p.round),
+            _ => self.cfg.horizon,
+        };
         let horizon: Vec<Option<Vec<Pose>>> = pred
             .ahead
             .iter()
-            .map(|a| {
-                a.as_ref()
-                    .map(|a| a[..self.cfg.horizon.min(a.len())].to_vec())
-            })
+            .map(|a| a.as_ref().map(|a| a[..leads.min(a.len())].to_vec()))
             .collect();
         let PlanningWorld { world, fallbacks } =
             planning_world(p, self.cfg.safety, &pred.sensed, &horizon, pos, &growth);
         let plan = self.plan(&world, pos, p.goal);
         let self_check_failed = plan.as_ref().is_some_and(|pl| pl.self_check_failed);
         let plan_micros = clock.elapsed().as_secs_f64() * 1e6;
-        let (motion, unsafe_round) = if self.cfg.safety == Safety::Timed {
-            let (m, v) = self.choose_motion(p, &pred, &world, plan.as_ref(), t, pos);
-            (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
-        } else {
-            (self.follow(p, &world, plan.as_ref(), t, pos), false)
+        let (motion, unsafe_round) = match self.cfg.safety {
+            Safety::Receding => self.receding_motion(p, &pred, &world, plan.as_ref(), t, pos),
+            Safety::Timed => {
+                let (m, v) = self.choose_motion(p, &pred, &world, plan.as_ref(), t, pos);
+                (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
+            }
+            Safety::Snapshot | Safety::Swept => {
+                (self.follow(p, &world, plan.as_ref(), t, pos), false)
+            }
         };
         let motion = match motion.arrival(p.goal) {
             Some(at) => motion.between(t, at),
@@ -356,6 +455,11 @@ impl Controller for RoundPlanner {
             self_check_failed,
         }
     }
+}
+
+/// The rest of a timed path from `t`, if the robot is where it says at `t` (it was followed).
+fn still_on(path: &TimedPath, t: f64, pos: DVec2, ws: &Workspace) -> Option<TimedPath> {
+    (path.end().0 > t && ws.clamp(path.position(t)) == pos).then(|| path.between(t, path.end().0))
 }
 
 /// What is left of a plan once the robot stands at `at` (a point on it), for the hysteresis.

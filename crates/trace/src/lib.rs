@@ -35,13 +35,22 @@ pub enum Safety {
     /// follow the plan.
     Swept,
     /// Plan as `swept`, then choose each round's motion among timed candidates checked against
-    /// every obstacle's predicted trajectory at every instant of the horizon (the default).
+    /// every obstacle's predicted trajectory at every instant of the horizon.
     Timed,
+    /// Plan the next seconds in space-time (safe-interval search among the predicted obstacles,
+    /// guided by the static route beyond), check that trajectory as `timed` checks its
+    /// candidates, and fall back to them when it fails (the default).
+    Receding,
 }
 
 impl Safety {
     /// Every mode, in a fixed order.
-    pub const ALL: [Safety; 3] = [Safety::Snapshot, Safety::Swept, Safety::Timed];
+    pub const ALL: [Safety; 4] = [
+        Safety::Snapshot,
+        Safety::Swept,
+        Safety::Timed,
+        Safety::Receding,
+    ];
 
     /// The mode's name.
     pub fn name(self) -> &'static str {
@@ -49,7 +58,14 @@ impl Safety {
             Safety::Snapshot => "snapshot",
             Safety::Swept => "swept",
             Safety::Timed => "timed",
+            Safety::Receding => "receding",
         }
+    }
+
+    /// Whether the mode checks motions against the predicted trajectories in time (`timed`
+    /// and `receding`), rather than following the plan (the paper's modes).
+    pub fn checks_in_time(self) -> bool {
+        matches!(self, Safety::Timed | Safety::Receding)
     }
 }
 
@@ -67,7 +83,7 @@ impl fmt::Display for UnknownSafety {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "unknown safety mode `{}`; one of snapshot, swept, timed",
+            "unknown safety mode `{}`; one of snapshot, swept, timed, receding",
             self.0
         )
     }

@@ -1,0 +1,282 @@
+//! The receding-horizon stage of the `receding` mode: every round, the robot's trajectory over
+//! the next [`SimConfig::lookahead`](crate::SimConfig) seconds, planned in space-time among the
+//! predicted obstacles by the safe-interval search of ppide-sipp, guided beyond the horizon by
+//! the static route.
+//!
+//! The search runs on a lattice over the square the robot can reach within the lookahead,
+//! aligned to a fixed grid so that consecutive rounds see the same points. Each obstacle is an
+//! obstacle moving along its prediction; the clearance kept from it grows with the time ahead
+//! as its prediction errors do (a [`Need`] through the timed check's per-lead clearances, which
+//! it bounds from above, so that the check can agree). The plan minimises the estimated
+//! arrival: when the robot can stand clear until the horizon (or reaches the goal), plus the
+//! route's time to go from there ([`RouteGuide`]). Last round's trajectory, still clear, is the
+//! ceiling the search must beat (the warm start).
+
+use crate::choose::Needs;
+use crate::timed::TimedPath;
+use ppide_geometry::{DVec2, Workspace, World};
+use ppide_motion::MovingObstacle;
+use ppide_sipp::{
+    Among, Bounds, Field, Frame, Guide, Lattice, Moves, Need, Outcome, Target, samples, search,
+};
+
+/// Lattice cells along the lookahead's reach (v0 × lookahead): the lattice spacing scales with
+/// the robot's speed and lookahead, 0.25 m for Table 3's 3 m/s over 4 s.
+pub const CELLS_PER_REACH: f64 = 48.0;
+
+/// The most states one round's search expands; past it the round falls back to the timed
+/// candidates.
+pub const MAX_ROUND_EXPANSIONS: usize = 60_000;
+
+/// The most search states one round creates.
+pub const MAX_ROUND_STATES: usize = 400_000;
+
+/// The most rounds of lead the predictions cover for the lookahead (with very short rounds).
+pub const MAX_LEAD_ROUNDS: usize = 80;
+
+/// The most lattice points of one round's window (a 193 × 193 lattice at the default cells).
+const MAX_WINDOW_POINTS: usize = 1 << 16;
+
+/// The static route as a time to go: the distance from a point to one of the route's vertices
+/// plus the route beyond it, at v0. The estimate takes the best vertex as the crow flies (a
+/// lower bound, consistent); finishing takes only vertices in sight in the planning world.
+pub struct RouteGuide<'a> {
+    route: Vec<DVec2>,
+    /// Route length from each vertex to the goal, m.
+    rest: Vec<f64>,
+    world: &'a World,
+    speed: f64,
+}
+
+impl<'a> RouteGuide<'a> {
+    /// The guide along `route` (from the robot to the goal) in `world`; with no route, straight
+    /// to the goal.
+    pub fn new(route: Option<&[DVec2]>, goal: DVec2, world: &'a World, speed: f64) -> Self {
+        let route: Vec<DVec2> = match route {
+            Some(r) if r.len() >= 2 => r.to_vec(),
+            _ => vec![goal],
+        };
+        let mut rest = vec![0.0; route.len()];
+        for k in (0..route.len() - 1).rev() {
+            rest[k] = rest[k + 1] + route[k].distance(route[k + 1]);
+        }
+        RouteGuide {
+            route,
+            rest,
+            world,
+            speed,
+        }
+    }
+}
+
+impl Guide for RouteGuide<'_> {
+    fn estimate(&self, x: DVec2) -> f64 {
+        self.route
+            .iter()
+            .zip(&self.rest)
+            .map(|(r, rest)| x.distance(*r) + rest)
+            .fold(f64::INFINITY, f64::min)
+            / self.speed
+    }
+
+    fn finish(&self, x: DVec2) -> Option<f64> {
+        self.route
+            .iter()
+            .zip(&self.rest)
+            .filter(|(r, _)| **r == x || self.world.reach(x, **r))
+            .map(|(r, rest)| x.distance(*r) + rest)
+            .reduce(f64::min)
+            .map(|d| d / self.speed)
+    }
+}
+
+/// One round's question to the planner.
+pub struct Ahead<'a> {
+    /// The obstacles along their predictions (absolute times).
+    pub futures: &'a [MovingObstacle],
+    /// The clearance each obstacle needs, per round of lead (the timed check's).
+    pub needs: &'a Needs,
+    /// The workspace.
+    pub workspace: &'a Workspace,
+    /// The robot's position and the round's start, s.
+    pub pos: DVec2,
+    /// The round's start, s.
+    pub t: f64,
+    /// The goal.
+    pub goal: DVec2,
+    /// v0, m/s.
+    pub speed: f64,
+    /// How far ahead to plan, s.
+    pub lookahead: f64,
+}
+
+/// A planned trajectory.
+pub struct Planned {
+    /// From (t, pos) to the horizon (or the goal), absolute times.
+    pub motion: TimedPath,
+    /// The estimated arrival at the goal, s after the round's start.
+    pub estimate: f64,
+    /// States expanded.
+    pub expansions: usize,
+}
+
+/// The clearance profile that bounds a per-round step function from above: during the k-th
+/// round of lead the check needs `by_lead[k]`; the profile runs through (k round, by_lead[k]).
+fn profile(by_lead: &[f64], round: f64) -> Need {
+    let knots: Vec<(f64, f64)> = by_lead
+        .iter()
+        .enumerate()
+        .map(|(k, &n)| (k as f64 * round, n))
+        .collect();
+    Need::through(&knots)
+        .unwrap_or_else(|| Need::constant(by_lead.iter().copied().fold(0.0, f64::max)))
+}
+
+/// The window the lattice covers: the square of half-side `reach` about `pos`, in the
+/// workspace, its lower corner on the grid of `cell` from the workspace's corner.
+fn window(ws: &Workspace, pos: DVec2, reach: f64, cell: f64) -> Option<Workspace> {
+    let lo = ws.min()
+        + ((pos - DVec2::splat(reach) - ws.min()) / cell)
+            .floor()
+            .max(DVec2::ZERO)
+            * cell;
+    let hi = (pos + DVec2::splat(reach)).min(ws.max());
+    Workspace::new(lo.min(hi), hi).ok()
+}
+
+/// The receding-horizon plan of this round, if the search finds one within its bounds; it is
+/// no worse than `ceiling` (the estimated arrival of last round's trajectory, s after t).
+pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Planned> {
+    let reach = q.speed * q.lookahead;
+    let cell = reach / CELLS_PER_REACH;
+    let ws = window(q.workspace, q.pos, reach, cell)?;
+    let lattice = Lattice::new(&ws, cell, Moves::Sixteen, q.pos, q.goal, MAX_WINDOW_POINTS)?;
+    let needs: Vec<Need> = q
+        .needs
+        .by_lead
+        .iter()
+        .map(|b| profile(b, q.needs.round))
+        .collect();
+    // A move beyond the horizon, so that a vertex free at the horizon has an interval past it.
+    let horizon = q.lookahead + lattice.longest_edge() / q.speed;
+    let frame = Frame {
+        origin: q.t,
+        horizon,
+        speed: q.speed,
+    };
+    let mut field = Field::new(q.futures, &needs, &lattice, frame);
+    let bounds = Bounds {
+        horizon,
+        max_expansions: MAX_ROUND_EXPANSIONS,
+        max_states: MAX_ROUND_STATES,
+        ceiling,
+    };
+    let target = Target::Horizon {
+        at: q.lookahead,
+        guide,
+    };
+    let (outcome, expansions) = search(&mut field, &lattice, q.speed, bounds, target);
+    let Outcome::Found(hops, estimate) = outcome else {
+        return None;
+    };
+    let at_goal = hops.last().is_some_and(|h| h.vertex == lattice.goal());
+    let mut s = samples(&lattice, &hops);
+    let (last, end) = s[s.len() - 1];
+    if !at_goal && last < q.lookahead {
+        s.push((q.lookahead, end));
+    }
+    let among = Among {
+        obstacles: q.futures,
+        needs: &needs,
+        origin: q.t,
+        speed: q.speed,
+    };
+    let short = ppide_sipp::shorten(among, &s, at_goal);
+    // A last move may end a little past the horizon; the plan is cut there (every round
+    // replans long before).
+    let motion =
+        TimedPath::from_samples(short.into_iter().map(|(tau, p)| (q.t + tau, p)).collect())
+            .between(q.t, q.t + q.lookahead);
+    Some(Planned {
+        motion,
+        estimate,
+        expansions,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ppide_geometry::{Obstacle, Segment};
+    use ppide_motion::{Motion, Trajectory};
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    #[test]
+    fn the_guide_estimates_as_the_crow_flies_and_finishes_in_sight() {
+        let ws = Workspace::new(v(0., 0.), v(20., 20.)).unwrap();
+        let wall = Obstacle::Linear(Segment::new(v(10., 0.), v(10., 15.)).unwrap());
+        let world = World::new(ws, vec![wall]);
+        let route = [v(2., 5.), v(10., 15.), v(18., 5.)];
+        let g = RouteGuide::new(Some(&route), v(18., 5.), &world, 2.0);
+        // From (8, 5): the goal is 10 m away as the crow flies, but behind the wall.
+        let x = v(8., 5.);
+        assert!((g.estimate(x) - 5.0).abs() < 1e-12);
+        let via_corner = (x.distance(v(10., 15.)) + v(10., 15.).distance(v(18., 5.))) / 2.0;
+        assert!((g.finish(x).unwrap() - via_corner).abs() < 1e-12);
+        assert!(g.finish(x).unwrap() >= g.estimate(x));
+    }
+
+    #[test]
+    fn a_wall_crossing_later_is_let_pass_then_the_robot_drives_on() {
+        // A wall across the robot's line, sliding down through it from t = 0: the plan over
+        // 4 s gets the robot as far toward the goal as it can while keeping clear.
+        let ws = Workspace::new(v(0., 0.), v(40., 40.)).unwrap();
+        let wall = Obstacle::Linear(Segment::new(v(8., 22.), v(8., 30.)).unwrap());
+        let futures = [MovingObstacle::new(
+            wall,
+            Motion::new(Trajectory::Linear {
+                velocity: v(0., -3.),
+            }),
+        )];
+        let needs = Needs {
+            t: 0.0,
+            round: 1.0,
+            by_lead: vec![vec![0.5; 8]],
+        };
+        let world = World::new(ws, Vec::new());
+        let goal = v(38., 20.);
+        let guide = RouteGuide::new(None, goal, &world, 3.0);
+        let q = Ahead {
+            futures: &futures,
+            needs: &needs,
+            workspace: &ws,
+            pos: v(2., 20.),
+            t: 0.0,
+            goal,
+            speed: 3.0,
+            lookahead: 4.0,
+        };
+        let p = plan_ahead(&q, &guide, f64::INFINITY).unwrap();
+        assert_eq!(p.motion.start(), (0.0, v(2., 20.)));
+        assert_eq!(p.motion.end().0, 4.0);
+        // Never faster than v0, and clear of the wall by the need at every sampled time.
+        for (a, b, t0, t1) in p.motion.pieces() {
+            assert!(a.distance(b) <= 3.0 * (t1 - t0) * (1.0 + 1e-9) + 1e-9);
+        }
+        for k in 0..=400 {
+            let t = k as f64 * 0.01;
+            let d = futures[0].at(t).signed_distance(p.motion.position(t));
+            assert!(d >= 0.5, "t = {t}: {d}");
+        }
+        // It made progress: at least 3 m closer to the goal than standing still.
+        assert!(
+            p.motion.end().1.distance(goal) < 36.0 - 3.0,
+            "{:?}",
+            p.motion
+        );
+        assert!(p.estimate >= 36.0 / 3.0);
+    }
+}
