@@ -190,6 +190,23 @@ const OVERTAKING_PAIR: &str = r#"{"workspace": {"min": [0, 0], "max": [30, 10]},
  ]}"#;
 
 #[test]
+fn an_overtaking_pair_in_a_corridor_is_dodged_by_the_loop_with_exact_prediction() {
+    // The timed mode's single straight escapes never saw "sidestep, then run", and the pair
+    // cornered it (4 collisions); planning the next seconds in space-time finds it.
+    for planner in ["ppide", "astar"] {
+        let o = ppide(
+            &["simulate", "-", "--planner", planner, "--predictor", "oracle"],
+            Some(OVERTAKING_PAIR),
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        let r = json(&stdout(&o));
+        assert_eq!(r["safety"], "receding", "{r}");
+        assert_eq!(r["reached"], true, "{r}");
+        assert_eq!(r["collisions"], 0, "{planner}: {r}");
+    }
+}
+
+#[test]
 fn an_overtaking_pair_in_a_corridor_is_avoidable_with_the_margin() {
     let o = ppide(
         &["simulate", "-", "--planner", "spacetime", "--margin", "0.1"],

@@ -308,7 +308,7 @@ impl RoundPlanner {
         let guide = RouteGuide::new(plan.map(|pl| pl.path.as_slice()), p.goal, world, p.speed);
         let end = t + self.cfg.lookahead;
         let lookout = Lookout {
-            until: end + self.lookout_rounds(p.round) as f64 * p.round,
+            until: end + if std::env::var_os("PPIDE_NOLOOKOUT").is_some() { 0.0 } else { self.lookout_rounds(p.round) as f64 * p.round },
             speed: p.speed,
             workspace: p.workspace,
         };
@@ -317,7 +317,7 @@ impl RoundPlanner {
         let warm = self.planned.take().and_then(|prev| {
             let tail = still_on(&prev, t, pos, &p.workspace)?.hold_until(end);
             let taken = take_as_is(&tail, &futures, &reach, &needs, &lookout, &mut budget)?;
-            let cost = (end - t) + guide.finish(tail.end().1)?;
+            let cost = (end - t) + crate::receding::SEARCH_WEIGHT * guide.finish(tail.end().1)?;
             Some((tail, taken, cost))
         });
         let ahead = Ahead {
@@ -329,6 +329,7 @@ impl RoundPlanner {
             goal: p.goal,
             speed: p.speed,
             lookahead: self.cfg.lookahead,
+            route: plan.map(|pl| pl.path.as_slice()),
         };
         let ceiling = warm.as_ref().map_or(f64::INFINITY, |w| w.2);
         let fresh = plan_ahead(&ahead, &guide, ceiling).and_then(|planned| {
@@ -351,6 +352,7 @@ impl RoundPlanner {
                 (executed, false)
             }
             None => {
+                if std::env::var_os("PPIDE_DEBUG").is_some() { eprintln!("fallback at {t}"); }
                 let (m, v) = self.choose_motion(p, pred, world, plan, t, pos);
                 (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
             }

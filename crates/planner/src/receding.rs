@@ -34,6 +34,15 @@ pub const MAX_ROUND_STATES: usize = 400_000;
 /// The most rounds of lead the predictions cover for the lookahead (with very short rounds).
 pub const MAX_LEAD_ROUNDS: usize = 80;
 
+/// The heuristic's weight in the round's search (weighted A*): the search expands an order of
+/// magnitude fewer states than exact A* (1.0), which explores every detour as good as the best
+/// when obstacles delay the robot; the plan's time to go is within this factor of the best.
+pub const SEARCH_WEIGHT: f64 = 1.5;
+
+/// The smallest obstacle motion the round's safe intervals resolve, m: coarser than the
+/// reference's 1 cm, since prediction errors are far larger.
+pub const ROUND_QUANTUM: f64 = 0.05;
+
 /// The most lattice points of one round's window (a 193 × 193 lattice at the default cells).
 const MAX_WINDOW_POINTS: usize = 1 << 16;
 
@@ -108,6 +117,8 @@ pub struct Ahead<'a> {
     pub speed: f64,
     /// How far ahead to plan, s.
     pub lookahead: f64,
+    /// The static route from the robot's position, if there is one.
+    pub route: Option<&'a [DVec2]>,
 }
 
 /// A planned trajectory.
@@ -144,6 +155,51 @@ fn window(ws: &Workspace, pos: DVec2, reach: f64, cell: f64) -> Option<Workspace
     Workspace::new(lo.min(hi), hi).ok()
 }
 
+/// Whether a timed motion stays clear of every obstacle by its need, piece by piece, each cut
+/// at round boundaries so that each part is held to its own lead's need.
+fn clear_throughout(motion: &TimedPath, among: Among<'_>, round: f64) -> bool {
+    let t0 = among.origin;
+    motion.pieces().all(|(a, b, ta, tb)| {
+        let mut cuts = vec![ta];
+        let mut k = ((ta - t0) / round).floor() + 1.0;
+        while t0 + k * round < tb {
+            cuts.push(t0 + k * round);
+            k += 1.0;
+        }
+        cuts.push(tb);
+        let at = |t: f64| if tb > ta { a.lerp(b, (t - ta) / (tb - ta)) } else { a };
+        cuts.windows(2).all(|w| {
+            ppide_sipp::clear(
+                among.obstacles,
+                among.needs,
+                t0,
+                (at(w[0]), at(w[1])),
+                (w[0] - t0, w[1] - t0),
+            )
+        })
+    })
+}
+
+/// Following the route at v0 for the lookahead, if that is clear: the plan the search must beat
+/// (it can only by cutting the route's corners), and exactly straight where the route is.
+fn straight_along_route(q: &Ahead<'_>, among: Among<'_>, guide: &dyn Guide) -> Option<Planned> {
+    let route = q.route.filter(|r| r.len() >= 2 && r[0] == q.pos)?;
+    let motion = TimedPath::along(route, q.speed, q.t, q.t + q.lookahead);
+    if !clear_throughout(&motion, among, q.needs.round) {
+        return None;
+    }
+    let (end_time, end) = motion.end();
+    let estimate = match motion.arrival(q.goal) {
+        Some(at) => at - q.t,
+        None => (end_time - q.t) + SEARCH_WEIGHT * guide.finish(end)?,
+    };
+    Some(Planned {
+        motion,
+        estimate,
+        expansions: 0,
+    })
+}
+
 /// The receding-horizon plan of this round, if the search finds one within its bounds; it is
 /// no worse than `ceiling` (the estimated arrival of last round's trajectory, s after t).
 pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Planned> {
@@ -157,9 +213,18 @@ pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Plan
         .iter()
         .map(|b| profile(b, q.needs.round))
         .collect();
+    let among = Among {
+        obstacles: q.futures,
+        needs: &needs,
+        origin: q.t,
+        speed: q.speed,
+    };
+    let straight = straight_along_route(q, among, guide).filter(|s| s.estimate <= ceiling);
+    let ceiling = straight.as_ref().map_or(ceiling, |s| s.estimate);
     // A move beyond the horizon, so that a vertex free at the horizon has an interval past it.
     let horizon = q.lookahead + lattice.longest_edge() / q.speed;
     let frame = Frame {
+        quantum: ROUND_QUANTUM,
         origin: q.t,
         horizon,
         speed: q.speed,
@@ -170,14 +235,19 @@ pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Plan
         max_expansions: MAX_ROUND_EXPANSIONS,
         max_states: MAX_ROUND_STATES,
         ceiling,
+        weight: SEARCH_WEIGHT,
     };
     let target = Target::Horizon {
         at: q.lookahead,
         guide,
     };
+    let clock = std::time::Instant::now();
     let (outcome, expansions) = search(&mut field, &lattice, q.speed, bounds, target);
+    if std::env::var_os("PPIDE_DEBUG").is_some() {
+        eprintln!("search {:.0} us exp {expansions} states {} queries {} found {}", clock.elapsed().as_secs_f64()*1e6, field.states(), field.queries, matches!(outcome, Outcome::Found(..)));
+    }
     let Outcome::Found(hops, estimate) = outcome else {
-        return None;
+        return straight;
     };
     let at_goal = hops.last().is_some_and(|h| h.vertex == lattice.goal());
     let mut s = samples(&lattice, &hops);
@@ -185,12 +255,6 @@ pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Plan
     if !at_goal && last < q.lookahead {
         s.push((q.lookahead, end));
     }
-    let among = Among {
-        obstacles: q.futures,
-        needs: &needs,
-        origin: q.t,
-        speed: q.speed,
-    };
     let short = ppide_sipp::shorten(among, &s, at_goal);
     // A last move may end a little past the horizon; the plan is cut there (every round
     // replans long before).
@@ -258,6 +322,7 @@ mod tests {
             goal,
             speed: 3.0,
             lookahead: 4.0,
+            route: None,
         };
         let p = plan_ahead(&q, &guide, f64::INFINITY).unwrap();
         assert_eq!(p.motion.start(), (0.0, v(2., 20.)));

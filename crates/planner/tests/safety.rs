@@ -188,10 +188,11 @@ fn sensing_noise_is_seeded_and_absorbed() {
 }
 
 proptest! {
-    #![proptest_config(config(4))]
+    #![proptest_config(config(6))]
 
     /// With exact prediction, random Table 3 scenes (obstacles up to v0/2) are driven through
-    /// without a collision by both planners, point and disc robot.
+    /// without a collision by both planners, point and disc robot, never sooner than the
+    /// straight line at v0 (the default, receding mode).
     #[test]
     fn with_exact_prediction_random_scenes_are_collision_free(
         seed in 1u64..1_000_000,
@@ -207,6 +208,8 @@ proptest! {
         let (r, _) = run(&p, &c, false);
         prop_assert!(r.reached, "seed {seed}: {r:?}");
         prop_assert_eq!(r.collisions, 0, "seed {}: {:?}", seed, r);
+        let straight = p.start.distance(p.goal) / p.speed;
+        prop_assert!(r.travel_time >= straight * (1.0 - 1e-12), "seed {seed}: {r:?}");
     }
 }
 

@@ -280,6 +280,7 @@ pub struct Field<'a> {
     extra: f64,
     /// The field's origin, s: interval times are seconds after it.
     origin: f64,
+    quantum: f64,
     horizon: f64,
     speed: f64,
     /// How much earlier than its straight-line time from the start a vertex may matter, m.
@@ -300,6 +301,10 @@ pub struct Field<'a> {
 /// What a field is computed for.
 #[derive(Debug, Clone, Copy)]
 pub struct Frame {
+    /// The smallest spatial step of the stepping, m ([`QUANTUM`] for the reference): a blocked
+    /// interval may be this much obstacle motion longer at each end than the truth, and a
+    /// coarser quantum takes fewer distance queries.
+    pub quantum: f64,
     /// The absolute time of τ = 0, s (the search starts then).
     pub origin: f64,
     /// How far ahead intervals are computed, s after the origin: the last safe interval of a
@@ -330,6 +335,7 @@ impl<'a> Field<'a> {
             lattice,
             extra: 0.5 * lattice.longest_edge(),
             origin: frame.origin,
+            quantum: frame.quantum,
             horizon: frame.horizon,
             speed: frame.speed,
             early: lattice.longest_edge(),
@@ -419,7 +425,7 @@ impl<'a> Field<'a> {
                         u,
                         (&self.needs[k], self.extra, 0.0),
                         span,
-                        QUANTUM,
+                        self.quantum,
                         &mut blocked_spans,
                     );
                 }
@@ -432,7 +438,7 @@ impl<'a> Field<'a> {
                         u,
                         (need, 0.0, 0.0),
                         (from, self.horizon),
-                        QUANTUM,
+                        self.quantum,
                         &mut blocked_spans,
                     );
                 }
@@ -647,6 +653,7 @@ mod tests {
         // Need 0.5 - half an edge, so that a lattice point needs 0.5 m.
         let needs = [Need::constant(0.5 - 0.5 * lattice.longest_edge())];
         let frame = Frame {
+            quantum: QUANTUM,
             origin: 0.0,
             horizon: 30.0,
             speed: 1.0,

@@ -31,13 +31,14 @@
 //! let needs = [Need::constant(0.3)];
 //! let (start, goal) = (DVec2::new(1.0, 5.0), DVec2::new(9.0, 5.0));
 //! let lattice = Lattice::new(&ws, 0.25, Moves::Sixteen, start, goal, 1 << 20).unwrap();
-//! let frame = Frame { origin: 0.0, horizon: 60.0, speed: 2.0 };
+//! let frame = Frame { quantum: ppide_sipp::QUANTUM, origin: 0.0, horizon: 60.0, speed: 2.0 };
 //! let mut field = Field::new(&obstacles, &needs, &lattice, frame);
 //! let bounds = Bounds {
 //!     horizon: 60.0,
 //!     max_expansions: 1_000_000,
 //!     max_states: 1_000_000,
 //!     ceiling: f64::INFINITY,
+//!     weight: 1.0,
 //! };
 //! let (outcome, _) = search(&mut field, &lattice, 2.0, bounds, Target::Goal);
 //! let Outcome::Found(hops, arrival) = outcome else { panic!("{outcome:?}") };

@@ -97,10 +97,17 @@ pub struct Bounds {
     /// Nothing whose estimated arrival exceeds this is explored (a plan already in hand, such
     /// as last round's, that the search need only beat); infinity for none.
     pub ceiling: f64,
+    /// The heuristic's weight (1 for exact A*; above 1, weighted A*: far fewer expansions, and
+    /// a plan whose cost is at most this factor times the optimum's on the time to go).
+    pub weight: f64,
 }
 
 /// Marks a heap entry that ends the plan (to a horizon) rather than a state to expand.
 const END: u32 = 1 << 31;
+
+/// Marks an ending entry whose key is only a lower bound (the guide's estimate): its cost
+/// (the guide's `finish`) is computed when it is popped, which most never are.
+const LAZY: u32 = 1 << 30;
 
 /// The search's bookkeeping, indexed by state.
 #[derive(Default)]
@@ -136,13 +143,14 @@ struct Aim<'g> {
     goal: DVec2,
     speed: f64,
     horizon: f64,
+    weight: f64,
 }
 
 impl Aim<'_> {
     fn h(&self, x: DVec2) -> f64 {
         match self.target {
             Target::Goal => x.distance(self.goal) / self.speed,
-            Target::Horizon { guide, .. } => guide.estimate(x),
+            Target::Horizon { guide, .. } => self.weight * guide.estimate(x),
         }
     }
 
@@ -168,8 +176,17 @@ pub fn search(
         goal: lattice.position(lattice.goal()),
         speed,
         horizon: bounds.horizon,
+        weight: bounds.weight,
     };
-    let h = |v: Vertex| aim.h(lattice.position(v));
+    // The heuristic of each vertex, computed once (a guide's estimate is not free).
+    let mut cache = vec![f64::NAN; lattice.vertices()];
+    let mut h = |v: Vertex| {
+        let c = &mut cache[v as usize];
+        if c.is_nan() {
+            *c = aim.h(lattice.position(v));
+        }
+        *c
+    };
     let (s0, spans) = field.safe(lattice.start());
     if spans.first().is_none_or(|s| s.0 > 0.0) {
         return (Outcome::StartBlocked, 0);
@@ -183,7 +200,20 @@ pub fn search(
     let mut next = Vec::new();
     while let Some(Reverse((f, _, entry))) = open.pop() {
         if entry & END != 0 {
-            let s = entry & !END;
+            let s = entry & !(END | LAZY);
+            if entry & LAZY != 0 {
+                // Only a lower bound so far: its true cost goes back in the queue.
+                if let Target::Horizon { at, guide } = target
+                    && let Some(rest) = guide.finish(lattice.position(field.owner(s)))
+                {
+                    let g = book.g[s as usize];
+                    let end = g.max(at) + bounds.weight * rest;
+                    if end <= bounds.ceiling {
+                        open.push(key(end, g, s | END));
+                    }
+                }
+                continue;
+            }
             return (
                 Outcome::Found(unwind(field, &book, s), f64::from_bits(f)),
                 expansions,
@@ -202,13 +232,13 @@ pub fn search(
         if v == lattice.goal() {
             return (Outcome::Found(unwind(field, &book, s), g), expansions);
         }
-        if let Target::Horizon { at, guide } = target
+        if let Target::Horizon { at, .. } = target
             && field.interval(s).1 >= field.horizon()
-            && let Some(rest) = guide.finish(lattice.position(v))
         {
-            let end = g.max(at) + rest;
-            if end <= bounds.ceiling {
-                open.push(key(end, g, s | END));
+            // The plan may end here; its cost is at least the estimate.
+            let bound = g.max(at) + h(v);
+            if bound <= bounds.ceiling {
+                open.push(key(bound, g, s | END | LAZY));
             }
             if g >= at {
                 continue;

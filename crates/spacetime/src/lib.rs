@@ -271,6 +271,7 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
         .min(problem.time_limit);
     loop {
         let frame = Frame {
+            quantum: ppide_sipp::QUANTUM,
             origin: 0.0,
             horizon,
             speed: problem.speed,
@@ -281,6 +282,7 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
             max_expansions: MAX_EXPANSIONS,
             max_states: MAX_STATES,
             ceiling: f64::INFINITY,
+            weight: 1.0,
         };
         let (outcome, expansions) =
             ppide_sipp::search(&mut field, &lattice, problem.speed, bounds, Target::Goal);

@@ -1,11 +1,14 @@
-//! The reference against cases with known answers, and against the judge on random scenes.
+//! The reference against cases with known answers, and against the judge on random scenes;
+//! and the loop's receding-horizon mode against the reference where their answers must agree.
 
+use ppide_astar::GridAstar;
 use ppide_geometry::DVec2;
-use ppide_planner::TimedPath;
+use ppide_planner::{Forecast, SimConfig, TimedPath, run};
 use ppide_planner::judge::judge;
 use ppide_scene::{DynamicProblem, GenParams, Scenario, generate};
 use ppide_spacetime::{Moves, NoTrajectory, Settings, plan, reference_run, reference_run_with};
 use proptest::prelude::*;
+use std::sync::Arc;
 
 fn problem(json: &str) -> DynamicProblem {
     Scenario::from_json(json)
@@ -73,6 +76,27 @@ fn never_slower_than_waiting_for_a_crossing_obstacle_then_driving_straight() {
         run.report
     );
     assert_eq!(run.report.travel_time, found.arrival);
+}
+
+#[test]
+fn the_loop_lets_a_crossing_obstacle_pass_and_arrives_within_a_round_of_the_reference() {
+    // The receding-horizon loop with exact prediction, the paper's search or grid A* as its
+    // route: it must time its way past the square as the reference does, within one round.
+    let p = problem(CROSSING);
+    let best = reference_run(&p, 0.0).report.travel_time;
+    for cfg in [
+        SimConfig::ppide(Forecast::Oracle),
+        SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", Forecast::Oracle),
+    ] {
+        let (r, _) = run(&p, &cfg, false);
+        assert!(r.reached && r.collisions == 0, "{r:?}");
+        assert!(
+            r.travel_time <= best + p.round,
+            "{}: {} s, the reference {best} s",
+            cfg.label,
+            r.travel_time
+        );
+    }
 }
 
 /// A wall along x = 50 across the whole workspace, but for a door between y = 45 and 55 that a
