@@ -15,14 +15,22 @@ pub const DEFAULT_SCENARIO: &str = include_str!("default_scenario.json");
 #[derive(Args)]
 pub struct GenArgs {
     /// Number of obstacles.
-    #[arg(long)]
-    obstacles: usize,
+    #[arg(long, required_unless_present = "crowd")]
+    obstacles: Option<usize>,
     /// Total number of vertices (segments have 2, polygons at least 3).
-    #[arg(long)]
-    vertices: usize,
+    #[arg(long, required_unless_present = "crowd")]
+    vertices: Option<usize>,
     /// Random seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// A CrowdNav-style crowd instead: `circle` or `square` crossing, humans driven by ORCA
+    /// (docs/scenario.md).
+    // Read as text (and --humans too) so that a bad value is one error line.
+    #[arg(long, value_name = "circle|square", conflicts_with_all = ["obstacles", "vertices", "dynamic", "size", "shape", "max_obstacle_speed"])]
+    crowd: Option<String>,
+    /// With --crowd: the number of humans (default 5, CrowdNav's).
+    #[arg(long, value_name = "N")]
+    humans: Option<String>,
     /// Side of the square workspace, in metres.
     #[arg(long, default_value_t = ppide_scene::DEFAULT_SIZE)]
     size: f64,
@@ -116,9 +124,19 @@ pub fn load(file: &str) -> Result<(Scenario, Problem), Failure> {
 }
 
 pub fn generate_cmd(args: &GenArgs) -> Result<(), Failure> {
+    match (&args.crowd, &args.humans) {
+        (Some(crowd), humans) => return generate_crowd(crowd, humans.as_deref(), args.seed),
+        (None, Some(_)) => return Err(Failure::input("humans: needs --crowd")),
+        (None, None) => {}
+    }
+    // clap makes both present without --crowd.
+    let (obstacles, vertices) = (
+        args.obstacles.unwrap_or_default(),
+        args.vertices.unwrap_or_default(),
+    );
     let params = GenParams {
-        obstacles: args.obstacles,
-        vertices: args.vertices,
+        obstacles,
+        vertices,
         seed: args.seed,
         size: args.size,
         max_obstacle_speed: args.dynamic.then_some(args.max_obstacle_speed),
@@ -126,14 +144,38 @@ pub fn generate_cmd(args: &GenArgs) -> Result<(), Failure> {
     let scenario = match args.shape {
         Shape::Mixed => generate(&params),
         Shape::Polygons => ppide_scene::generate_polygons(&params),
-        Shape::Star if args.obstacles != 1 || args.dynamic => {
+        Shape::Star if obstacles != 1 || args.dynamic => {
             return Err(Failure::input(
                 "shape: a star is one static obstacle (--obstacles 1, no --dynamic)",
             ));
         }
-        Shape::Star => ppide_scene::star(args.vertices, args.size),
+        Shape::Star => ppide_scene::star(vertices, args.size),
     }
     .map_err(|e| Failure::input(e.to_string()))?;
+    out!("{}", scenario.to_json());
+    Ok(())
+}
+
+/// `ppide gen --crowd circle|square [--humans N]`: one CrowdNav-style episode.
+fn generate_crowd(crowd: &str, humans: Option<&str>, seed: u64) -> Result<(), Failure> {
+    let crossing: ppide_crowd::Crossing = crowd
+        .parse()
+        .map_err(|e: ppide_crowd::CrowdError| Failure::input(e.to_string()))?;
+    let humans = match humans {
+        None => ppide_crowd::DEFAULT_HUMANS,
+        Some(text) => text.parse().map_err(|_| {
+            Failure::input(format!(
+                "humans: `{text}` is not a whole number from 0 to {}",
+                ppide_crowd::MAX_HUMANS
+            ))
+        })?,
+    };
+    let params = ppide_crowd::CrowdParams {
+        crossing,
+        humans,
+        seed,
+    };
+    let scenario = ppide_crowd::generate(&params).map_err(|e| Failure::input(e.to_string()))?;
     out!("{}", scenario.to_json());
     Ok(())
 }

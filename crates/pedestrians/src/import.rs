@@ -4,6 +4,7 @@
 use crate::parse::Recording;
 use ppide_scene::{
     Kind, MotionSpec, ObstacleSpec, RobotSpec, Scenario, TrajectorySpec, WorkspaceSpec,
+    disc_polygon,
 };
 use std::collections::BTreeMap;
 use std::fmt;
@@ -12,7 +13,7 @@ use std::fmt;
 pub const SECONDS_PER_FRAME: f64 = 0.04;
 
 /// Sides of the polygon that stands for a pedestrian's disc (circumscribed, so it covers it).
-pub const PEDESTRIAN_SIDES: usize = 12;
+pub const PEDESTRIAN_SIDES: usize = ppide_scene::DISC_SIDES;
 
 /// How a recording becomes a scenario.
 #[derive(Debug, Clone, PartialEq)]
@@ -73,23 +74,6 @@ impl fmt::Display for ImportError {
 }
 
 impl std::error::Error for ImportError {}
-
-/// The vertices of a regular 12-gon circumscribed about the disc (c, r), rounded outward to
-/// the micrometre so the file stays readable and the polygon still covers the disc.
-fn disc(c: [f64; 2], r: f64) -> Vec<[f64; 2]> {
-    let step = std::f64::consts::TAU / PEDESTRIAN_SIDES as f64;
-    let big = r / (step / 2.0).cos() + 1e-6;
-    (0..PEDESTRIAN_SIDES)
-        .map(|k| {
-            let a = k as f64 * step;
-            let out = |x: f64, d: f64| {
-                let v = (x + big * d) * 1e6;
-                (if d >= 0.0 { v.ceil() } else { v.floor() }) / 1e6
-            };
-            [out(c[0], a.cos()), out(c[1], a.sin())]
-        })
-        .collect()
-}
 
 /// Each pedestrian's samples `[t, x, y]` within the window, t from the window's start.
 fn tracks(rec: &Recording, from: f64, to: f64) -> BTreeMap<i64, Vec<[f64; 3]>> {
@@ -152,7 +136,7 @@ pub fn import(rec: &Recording, opts: &ImportOptions) -> Result<Scenario, ImportE
         .values()
         .map(|samples| ObstacleSpec {
             kind: Kind::Polygon,
-            vertices: disc([samples[0][1], samples[0][2]], opts.radius),
+            vertices: disc_polygon([samples[0][1], samples[0][2]], opts.radius),
             motion: Some(MotionSpec::Trajectory(TrajectorySpec {
                 samples: samples.clone(),
                 spin: None,

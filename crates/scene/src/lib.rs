@@ -28,12 +28,14 @@
 //! by its algorithm (ChaCha8), so the same seed gives the same scenario on every platform and
 //! version. This crate does no IO: callers hand it strings.
 
+mod disc;
 mod generate;
 pub mod limits;
 mod model;
 #[cfg(feature = "proptest")]
 pub mod strategy;
 
+pub use disc::{DISC_SIDES, disc_polygon};
 pub use generate::{
     DEFAULT_MAX_OBSTACLE_SPEED, DEFAULT_SIZE, GenError, GenParams, MAX_GEN_SPEED, MIN_GEN_SIZE,
     generate, generate_polygons, star,
