@@ -747,6 +747,22 @@ pub fn slow_section(file: &str) -> String {
     between(file, SLOW_BEGIN, SLOW_END)
 }
 
+/// Where the crossings section (`crate::crowds::markdown`) starts, at the end of the slow section.
+pub const CROSSINGS_HEADING: &str = "## Navigation among the recorded crowds";
+
+/// The file with the crossings section of its slow section replaced by `crossings`, the rest
+/// kept (`cargo xtask pedestrians --crossings`); `None` if the file has no crossings section.
+pub fn with_crossings(current: &str, crossings: &str) -> Option<String> {
+    let begin = current.find(CROSSINGS_HEADING)?;
+    let end = current.find(SLOW_END).filter(|&e| e > begin)?;
+    Some(format!(
+        "{}{}\n{}",
+        &current[..begin],
+        crossings.trim_end(),
+        &current[end..]
+    ))
+}
+
 /// The files with the fast part (and, with `medium`, the AR and RBF section) regenerated and
 /// the rest kept from `current`, and the picture: what `--quick` writes and `--check` expects
 /// (`medium`), and what `cargo test` expects (not `medium`).
