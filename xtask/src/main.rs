@@ -11,7 +11,13 @@
 //!   but BP (seconds) and the picture and keeps the slow section (BP rows and fit times);
 //!   `--check` fails when those are stale (fit times are measured, so never checked).
 //!   `cargo test` checks the kinematic baselines and the picture only (AR and RBF are slow in a
-//!   debug build).
+//!   debug build). `--crossings` reruns only the robot crossings among the recorded crowds
+//!   (part of the slow section) and their replay, keeping the rest.
+//! - `cargo xtask crowdnav [--episodes N] [--quick | --check]`: regenerate docs/crowdnav.md
+//!   (PPIDE and A* with every predictor, and the space-time reference, over N CrowdNav-style
+//!   circle crossings, default 1,000, beside CrowdNav's published rows); `--quick` regenerates
+//!   the setup and the smoke table and keeps the full table; `--check` fails when those are
+//!   stale (`cargo test` runs it).
 //! - `cargo xtask browser-test`: open the default replay in headless Chromium and check from
 //!   the page that it plays (CI installs Chromium first).
 //! - `cargo xtask proptest [--cases N]`: the property tests of reach, the planners and the timed
@@ -37,7 +43,21 @@ enum Task {
     /// Regenerate docs/tables.md and its pictures (over an hour on 2 cores, for Table 3's BP rows).
     Tables(Mode),
     /// Regenerate docs/pedestrians.md and its pictures (a few minutes, for the BP rows).
-    Pedestrians(Mode),
+    Pedestrians {
+        #[command(flatten)]
+        mode: Mode,
+        /// Rerun only the crowd crossings (and their replay) and keep the rest of the file.
+        #[arg(long, conflicts_with_all = ["quick", "check"])]
+        crossings: bool,
+    },
+    /// Regenerate docs/crowdnav.md: every planner and predictor among CrowdNav-style crowds.
+    Crowdnav {
+        /// Episodes of the full table (seeds 1 to N).
+        #[arg(long, default_value_t = xtask::crowdnav::DEFAULT_EPISODES, value_parser = clap::value_parser!(u64).range(1..=100_000))]
+        episodes: u64,
+        #[command(flatten)]
+        mode: Mode,
+    },
     /// Open the default replay in headless Chromium and check from the page that it plays.
     BrowserTest,
     /// The property tests of reach, the planners and the timed safety mode with many cases, in
@@ -89,7 +109,11 @@ impl Mode {
 fn main() -> ExitCode {
     match Task::parse() {
         Task::Tables(mode) => tables(mode.flags()),
-        Task::Pedestrians(mode) => pedestrians(mode.flags()),
+        Task::Pedestrians {
+            crossings: true, ..
+        } => pedestrian_crossings(),
+        Task::Pedestrians { mode, .. } => pedestrians(mode.flags()),
+        Task::Crowdnav { episodes, mode } => crowdnav(episodes, mode.flags()),
         Task::BrowserTest => match xtask::browser::run() {
             Ok(msg) => {
                 eprintln!("xtask: browser test passed: {msg}");
@@ -331,6 +355,53 @@ fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
         return ExitCode::SUCCESS;
     }
     write_files(&root, &files)
+}
+
+fn pedestrian_crossings() -> ExitCode {
+    use xtask::pedestrians as ped;
+    let root = xtask::workspace_root();
+    let current = std::fs::read_to_string(root.join(ped::PEDESTRIANS_PATH)).unwrap_or_default();
+    let (crossings, replay) = xtask::crowds::markdown(&|msg| eprintln!("xtask: {msg}"));
+    let Some(text) = ped::with_crossings(&current, &crossings) else {
+        eprintln!(
+            "xtask: {} has no crossings section: run `cargo xtask pedestrians`",
+            ped::PEDESTRIANS_PATH
+        );
+        return ExitCode::FAILURE;
+    };
+    let mut files = vec![(ped::PEDESTRIANS_PATH.to_string(), text)];
+    files.extend(replay.map(|r| (xtask::crowds::REPLAY_PATH.to_string(), r)));
+    write_files(&root, &files)
+}
+
+fn crowdnav(episodes: u64, (check, quick): (bool, bool)) -> ExitCode {
+    use xtask::crowdnav as cn;
+    let root = xtask::workspace_root();
+    let current = std::fs::read_to_string(root.join(cn::CROWDNAV_PATH)).unwrap_or_default();
+    let full = if quick {
+        cn::full_section(&current)
+    } else {
+        let clock = std::time::Instant::now();
+        let full = cn::full_markdown(episodes, &|msg| eprintln!("xtask: {msg}"));
+        eprintln!(
+            "xtask: crowdnav took {:.0} s",
+            clock.elapsed().as_secs_f64()
+        );
+        full
+    };
+    let fresh = cn::assemble(&cn::fast_markdown(), &full);
+    if check {
+        if !xtask::fresh::same_at_printed_precision(&current, &fresh) {
+            eprintln!(
+                "stale: {}: run `cargo xtask crowdnav --quick` (or `cargo xtask crowdnav`) and commit",
+                cn::CROWDNAV_PATH
+            );
+            return ExitCode::FAILURE;
+        }
+        eprintln!("{} is up to date", cn::CROWDNAV_PATH);
+        return ExitCode::SUCCESS;
+    }
+    write_files(&root, &[(cn::CROWDNAV_PATH.to_string(), fresh)])
 }
 
 /// Writes generated files under the workspace root, naming each; the first failure ends it.

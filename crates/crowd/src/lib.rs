@@ -71,9 +71,9 @@ pub const MAX_PLACEMENT_TRIES: usize = 10_000;
 /// The workspace: the square of this half-side about the origin, m, unless a human walks
 /// further out (then it grows: see [`workspace`]).
 pub const WORKSPACE_HALF_SIDE: f64 = 7.0;
-/// Room kept between every human's disc and the workspace's wall, m: the robot's diameter
-/// plus its radius, so that the wall never stops the robot from going round a human.
-pub const WALL_ROOM: f64 = 3.0 * ROBOT_RADIUS;
+/// Room kept between every human's disc and the workspace's wall, m: three robot radii (its
+/// diameter plus its radius), so that the wall never stops the robot from going round a human.
+pub const WALL_ROOM: f64 = 0.9;
 
 /// How far two humans' discs may overlap, m: ORCA keeps them apart only approximately here.
 /// dodgy_2d departs from RVO2 on purpose (its per-agent `avoidance_responsibility`): an agent
