@@ -159,15 +159,21 @@ impl Row {
 
     /// The table row of benchmark `name` for `planner` with predictions from `predictor`.
     fn markdown(&self, name: &str, planner: &str, predictor: &str) -> String {
-        let mean = self.times.iter().sum::<f64>() / self.times.len().max(1) as f64;
+        let mean = if self.times.is_empty() {
+            "-".to_string()
+        } else {
+            format!(
+                "{:.1}",
+                self.times.iter().sum::<f64>() / self.times.len() as f64
+            )
+        };
         format!(
-            "| {name} | {planner} | {predictor} | {} | {} | {}/{} | {} | {:.1} | {:.3} |",
+            "| {name} | {planner} | {predictor} | {} | {} | {}/{} | {} | {mean} | {:.3} |",
             self.attempted,
             self.attempted - self.runs,
             self.success,
             self.attempted,
             self.collided,
-            mean,
             self.min_clearance
         )
     }
