@@ -42,7 +42,9 @@ fn an_unreadable_recording_fails_every_crossing_still_wanted_with_the_reason() {
     let a = attempts(&["no-such-recording.txt"]);
     assert_eq!(a.len(), CROSSINGS);
     for x in &a {
-        let e = x.problem.as_ref().err().expect("nothing to import");
+        let Err(e) = &x.problem else {
+            panic!("crossing {} imported from nothing", x.index)
+        };
         assert!(e.starts_with("no-such-recording.txt: "), "{e}");
     }
 }
