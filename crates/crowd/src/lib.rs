@@ -28,8 +28,9 @@
 //! Bounded work: at most [`MAX_HUMANS`] humans, [`MAX_PLACEMENT_TRIES`] tries to place each,
 //! and [`orca::STEPS`] rounds of ORCA, each O(humans² log humans). Deterministic: the
 //! placement is seeded (ChaCha8) and ORCA is plain f32 arithmetic without randomness (dodgy_2d
-//! draws a random direction only when two agents' centres and velocities coincide exactly,
-//! which placement and ORCA's separation rule out). No IO.
+//! draws a random direction only when two overlapping agents' relative velocity equals their
+//! offset divided by the round, exactly, in f32: a coincidence the same-bytes tests would
+//! expose). No IO.
 
 pub mod orca;
 mod placement;
