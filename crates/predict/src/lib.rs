@@ -15,6 +15,10 @@
 //! - [`Linear`]: a least-squares straight line through the whole history.
 //! - [`Increments`]: any of them applied to the steps of the series instead of its values.
 //!
+//! [`conformal`] turns any predictor's errors into calibrated prediction sets: per lead time,
+//! a radius around the predicted position meant to hold the truth with probability 1 − α,
+//! computed online by adaptive conformal inference (docs/coverage.md measures it).
+//!
 //! ```
 //! use ppide_predict::{Predictor, PredictorKind, Settings};
 //!
@@ -29,6 +33,7 @@
 
 mod ar;
 mod bp;
+pub mod conformal;
 mod frame;
 mod increments;
 mod linalg;
