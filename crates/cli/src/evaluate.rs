@@ -1,4 +1,6 @@
-//! `ppide evaluate`: score a motion predictor on recorded pedestrians (docs/pedestrians.md).
+//! `ppide evaluate`: score a motion predictor on recorded pedestrians (docs/pedestrians.md),
+//! or, with `--coverage`, the coverage of its calibrated prediction sets per lead time on
+//! recordings or generated scenes (docs/coverage.md).
 
 use crate::Failure;
 use crate::predict::{framing_parser, parse_predictor};
@@ -13,6 +15,10 @@ use std::path::PathBuf;
 /// before any is read.
 const MAX_DATASETS: usize = ppide_pedestrians::MAX_RECORDINGS;
 
+/// At most this many generated scenes in one `--coverage` run (each bounded by the
+/// generator's limits and `ppide_coverage::SCENE_ROUNDS` rounds).
+const MAX_SCENES: u64 = 10_000;
+
 #[derive(Args)]
 pub struct EvaluateArgs {
     /// The predictor: bp, rbf, ar, cv, ca, last or linear.
@@ -20,7 +26,7 @@ pub struct EvaluateArgs {
     predictor: PredictorKind,
     /// A recording: lines of frame, pedestrian id, x, y (metres), tab-separated. Repeat to pool
     /// several into one benchmark (UNIV is students001.txt and students003.txt).
-    #[arg(long = "dataset", required = true)]
+    #[arg(long = "dataset", required_unless_present = "scenes")]
     datasets: Vec<PathBuf>,
     /// Network framing (bp, rbf): window (input: the last W values) or time (input: the round
     /// number); default: time.
@@ -42,6 +48,34 @@ pub struct EvaluateArgs {
     /// loader; the benchmark scores every pedestrian).
     #[arg(long, default_value_t = STANDARD.min_pedestrians)]
     min_pedestrians: usize,
+    /// Measure the coverage of the predictor's calibrated prediction sets per lead time
+    /// instead (docs/coverage.md): online over whole --dataset recordings, or over --scenes.
+    #[arg(long)]
+    coverage: bool,
+    /// With --coverage: the miscoverage α (0.05: sets meant to hold the truth 95% of the time).
+    #[arg(long, default_value_t = ppide_coverage::DEFAULT_ALPHA, requires = "coverage")]
+    alpha: f64,
+    /// With --coverage: measure leads 1..K rounds ahead (default 6 on scenes, 12 on recordings).
+    #[arg(long, value_name = "K", requires = "coverage")]
+    leads: Option<usize>,
+    /// With --coverage: use this many of Table 3's generated scenes (`ppide gen --dynamic`,
+    /// seeds --scene-seed onwards, 40 rounds each) instead of recordings.
+    #[arg(
+        long,
+        value_name = "N",
+        requires = "coverage",
+        conflicts_with = "datasets"
+    )]
+    scenes: Option<u64>,
+    /// Obstacles per generated scene.
+    #[arg(long, default_value_t = 10, requires = "scenes")]
+    obstacles: usize,
+    /// Vertices per generated scene.
+    #[arg(long, default_value_t = 50, requires = "scenes")]
+    vertices: usize,
+    /// The first generated scene's seed.
+    #[arg(long, default_value_t = 1, requires = "scenes")]
+    scene_seed: u64,
 }
 
 #[derive(Serialize)]
@@ -80,7 +114,8 @@ pub fn read_capped(path: &PathBuf) -> Result<Vec<u8>, Failure> {
     Ok(bytes)
 }
 
-pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
+/// The recordings named by `--dataset`, read (bounded) and parsed.
+fn read_recordings(args: &EvaluateArgs) -> Result<Vec<Recording>, Failure> {
     if args.datasets.len() > MAX_DATASETS {
         return Err(Failure::input(format!(
             "--dataset: {} files, at most {MAX_DATASETS} accepted",
@@ -94,6 +129,14 @@ pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
             .map_err(|e| Failure::input(format!("{}: {e}", path.display())))?;
         recordings.push(rec);
     }
+    Ok(recordings)
+}
+
+pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
+    if args.coverage {
+        return coverage(args);
+    }
+    let recordings = read_recordings(args)?;
     let protocol = Protocol {
         min_pedestrians: args.min_pedestrians,
         ..STANDARD
@@ -139,6 +182,70 @@ pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
         median_ade: e.median_ade,
         median_fde: e.median_fde,
         micros_per_window: e.micros_per_window(),
+    };
+    out!("{}", serde_json::to_string(&out).unwrap_or_default());
+    Ok(())
+}
+
+#[derive(Serialize)]
+struct CoverageOutput {
+    predictor: &'static str,
+    alpha: f64,
+    /// The recordings, or "N scenes of O obstacles / V vertices, seeds S..".
+    data: Vec<String>,
+    leads: Vec<ppide_coverage::LeadCoverage>,
+}
+
+/// `--coverage`: the prediction sets' coverage per lead, as one JSON object.
+fn coverage(args: &EvaluateArgs) -> Result<(), Failure> {
+    use ppide_coverage::{Config, CoverageError, PEDESTRIAN_LEADS, SCENE_LEADS};
+    let cfg = Config {
+        alpha: args.alpha,
+        ..Config::default()
+    };
+    let bad = |e: CoverageError| match e {
+        CoverageError::Conformal(_) | CoverageError::Scene(_) => Failure::input(format!("--{e}")),
+        _ => Failure::input(e.to_string()),
+    };
+    let (data, c) = if let Some(n) = args.scenes {
+        if n == 0 || n > MAX_SCENES {
+            return Err(Failure::input(format!(
+                "--scenes: must be 1 to {MAX_SCENES}, got {n}"
+            )));
+        }
+        let seeds = args.scene_seed..args.scene_seed.saturating_add(n);
+        let leads = args.leads.unwrap_or(SCENE_LEADS);
+        let c = ppide_coverage::scenes(
+            seeds.clone(),
+            args.obstacles,
+            args.vertices,
+            args.predictor,
+            leads,
+            &cfg,
+        )
+        .map_err(bad)?;
+        let label = format!(
+            "{} scenes of {} obstacles / {} vertices, seeds {}..{}",
+            seeds.end - seeds.start,
+            args.obstacles,
+            args.vertices,
+            seeds.start,
+            seeds.end - 1
+        );
+        (vec![label], c)
+    } else {
+        let recordings = read_recordings(args)?;
+        let leads = args.leads.unwrap_or(PEDESTRIAN_LEADS);
+        let c =
+            ppide_coverage::recordings(&recordings, args.predictor, leads, &cfg).map_err(bad)?;
+        let shown = args.datasets.iter().map(|p| p.display().to_string());
+        (shown.collect(), c)
+    };
+    let out = CoverageOutput {
+        predictor: args.predictor.name(),
+        alpha: args.alpha,
+        data,
+        leads: c.rows(),
     };
     out!("{}", serde_json::to_string(&out).unwrap_or_default());
     Ok(())
