@@ -1,6 +1,7 @@
 //! The generators behind `cargo xtask`: they compute, the binary writes files.
 
 pub mod browser;
+pub mod coverage;
 pub mod crowds;
 pub mod fresh;
 pub mod fuzz;

@@ -12,6 +12,11 @@
 //!   `--check` fails when those are stale (fit times are measured, so never checked).
 //!   `cargo test` checks the kinematic baselines and the picture only (AR and RBF are slow in a
 //!   debug build).
+//! - `cargo xtask coverage [--quick | --check]`: regenerate docs/coverage.md (the coverage of
+//!   the calibrated prediction sets per lead time on Table 3's scenes and ETH/UCY, and the
+//!   tuning of their settings on held-out seeds; about ten minutes on 2 cores, for BP and the
+//!   tuning grid); `--quick` regenerates the fast section (the kinematic predictors) and keeps
+//!   the full one; `--check` (run by `cargo test`) fails when the fast section is stale.
 //! - `cargo xtask browser-test`: open the default replay in headless Chromium and check from
 //!   the page that it plays (CI installs Chromium first).
 //! - `cargo xtask proptest [--cases N]`: the property tests of reach, the planners and the timed
@@ -38,6 +43,8 @@ enum Task {
     Tables(Mode),
     /// Regenerate docs/pedestrians.md and its pictures (a few minutes, for the BP rows).
     Pedestrians(Mode),
+    /// Regenerate docs/coverage.md (about ten minutes on 2 cores, for BP and the tuning grid).
+    Coverage(Mode),
     /// Open the default replay in headless Chromium and check from the page that it plays.
     BrowserTest,
     /// The property tests of reach, the planners and the timed safety mode with many cases, in
@@ -90,6 +97,7 @@ fn main() -> ExitCode {
     match Task::parse() {
         Task::Tables(mode) => tables(mode.flags()),
         Task::Pedestrians(mode) => pedestrians(mode.flags()),
+        Task::Coverage(mode) => coverage(mode.flags()),
         Task::BrowserTest => match xtask::browser::run() {
             Ok(msg) => {
                 eprintln!("xtask: browser test passed: {msg}");
@@ -331,6 +339,42 @@ fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
         return ExitCode::SUCCESS;
     }
     write_files(&root, &files)
+}
+
+fn coverage((check, quick): (bool, bool)) -> ExitCode {
+    use xtask::coverage as cov;
+    let root = xtask::workspace_root();
+    let data = match cov::load() {
+        Ok(d) => d,
+        Err(e) => {
+            eprintln!("xtask: {}: {e}", xtask::pedestrians::DATA_DIR);
+            return ExitCode::FAILURE;
+        }
+    };
+    let current = std::fs::read_to_string(root.join(cov::COVERAGE_PATH)).unwrap_or_default();
+    let fresh = if quick {
+        cov::markdown_keeping_full(&data, &current)
+    } else {
+        let clock = std::time::Instant::now();
+        let full = cov::full_markdown(&data, &|msg| eprintln!("xtask: {msg}"));
+        eprintln!(
+            "xtask: coverage took {:.0} s",
+            clock.elapsed().as_secs_f64()
+        );
+        cov::assemble(&cov::fast_markdown(&data), &full)
+    };
+    if check {
+        if !xtask::fresh::same_at_printed_precision(&current, &fresh) {
+            eprintln!(
+                "stale: {}: run `cargo xtask coverage --quick` (or `cargo xtask coverage`) and commit",
+                cov::COVERAGE_PATH
+            );
+            return ExitCode::FAILURE;
+        }
+        eprintln!("{} is up to date", cov::COVERAGE_PATH);
+        return ExitCode::SUCCESS;
+    }
+    write_files(&root, &[(cov::COVERAGE_PATH.to_string(), fresh)])
 }
 
 /// Writes generated files under the workspace root, naming each; the first failure ends it.
