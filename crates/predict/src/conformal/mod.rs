@@ -13,7 +13,8 @@
 //!   miss = 1 if the score exceeded the radius issued with that prediction, else 0. Summed,
 //!   the steps telescope: over T scores the share of misses is α − (α_T − α) / (γ T), so it
 //!   tends to α whatever the errors do, as long as the level stays bounded (Gibbs and Candès,
-//!   Proposition 4.1); on exchangeable errors the window alone gives split conformal's 1 − α.
+//!   Proposition 4.1; the level is capped at 1 + γ, which can only add coverage); on
+//!   exchangeable errors the window alone gives split conformal's 1 − α.
 //! - [`PredictionSets`]: the calibrators for n obstacles predicted every round, the way the
 //!   planner's loop uses them: it keeps each prediction until its truth arrives, scores it
 //!   against the radius it was issued with, and pools the scores over obstacles, split into
@@ -394,10 +395,13 @@ impl Calibrator {
         let l = &mut self.leads[lead - 1];
         let covered = err <= issued;
         let miss = if covered { 0.0 } else { 1.0 };
-        // Not clamped: a clamp would forget the misses beyond it, and the long-run guarantee
-        // is the telescoping sum of these steps (many scores arrive in one round, so the
-        // level can dip well below 0 for a while and must climb back by as many covers).
-        l.level += settings.gamma * (alpha - miss);
+        // Capped at 1 + γ, where the set is already empty: errors of exactly 0 are covered
+        // even by an empty set, and a long run of them would otherwise bank a surplus that
+        // lets later errors through for as long. Not bounded below: forgiving misses would
+        // under-cover (many scores arrive in one round, so the level can dip well below 0 for
+        // a while and must climb back by as many covers); the long-run share of misses is the
+        // telescoping sum of these steps.
+        l.level = (l.level + settings.gamma * (alpha - miss)).min(1.0 + settings.gamma);
         l.scores.push(err);
         Ok(covered)
     }
@@ -463,7 +467,7 @@ mod tests {
     }
 
     #[test]
-    fn aci_level_is_not_clamped_and_its_extremes_give_the_fallback_and_the_empty_set() {
+    fn aci_level_is_capped_above_not_below_and_its_extremes_give_fallback_and_empty_set() {
         let mut c = fixed(0.05, 1, 2.0, 0.5, 10);
         for _ in 0..4 {
             c.observe_error(1, 1.0, 0.0).unwrap();
@@ -475,9 +479,13 @@ mod tests {
         for _ in 0..200 {
             c.observe_error(1, 0.0, 1.0).unwrap();
         }
-        // Every debt repaid by covers and more: level above 1 is the empty set.
-        assert!(c.level(1).unwrap() > 1.0);
+        // Every debt repaid by covers, and the level capped at 1 + γ: the empty set.
+        assert_eq!(c.level(1), Ok(1.5));
         assert_eq!(c.radius(1), 0.0);
+        // Misses after the cap: the level comes down from 1.5, not from wherever 200 covers
+        // would have taken it.
+        c.observe_error(1, 1.0, 0.0).unwrap();
+        assert!((c.level(1).unwrap() - (1.5 - 0.5 * 0.95)).abs() < 1e-12);
     }
 
     #[test]
