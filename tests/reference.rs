@@ -195,7 +195,14 @@ fn an_overtaking_pair_in_a_corridor_is_dodged_by_the_loop_with_exact_prediction(
     // cornered it (4 collisions); planning the next seconds in space-time finds it.
     for planner in ["ppide", "astar"] {
         let o = ppide(
-            &["simulate", "-", "--planner", planner, "--predictor", "oracle"],
+            &[
+                "simulate",
+                "-",
+                "--planner",
+                planner,
+                "--predictor",
+                "oracle",
+            ],
             Some(OVERTAKING_PAIR),
         );
         assert!(o.status.success(), "{}", stderr(&o));

@@ -308,7 +308,12 @@ impl RoundPlanner {
         let guide = RouteGuide::new(plan.map(|pl| pl.path.as_slice()), p.goal, world, p.speed);
         let end = t + self.cfg.lookahead;
         let lookout = Lookout {
-            until: end + if std::env::var_os("PPIDE_NOLOOKOUT").is_some() { 0.0 } else { self.lookout_rounds(p.round) as f64 * p.round },
+            until: end
+                + if std::env::var_os("PPIDE_NOLOOKOUT").is_some() {
+                    0.0
+                } else {
+                    self.lookout_rounds(p.round) as f64 * p.round
+                },
             speed: p.speed,
             workspace: p.workspace,
         };
@@ -352,7 +357,9 @@ impl RoundPlanner {
                 (executed, false)
             }
             None => {
-                if std::env::var_os("PPIDE_DEBUG").is_some() { eprintln!("fallback at {t}"); }
+                if std::env::var_os("PPIDE_DEBUG").is_some() {
+                    eprintln!("fallback at {t}");
+                }
                 let (m, v) = self.choose_motion(p, pred, world, plan, t, pos);
                 (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
             }

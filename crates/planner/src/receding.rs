@@ -167,7 +167,13 @@ fn clear_throughout(motion: &TimedPath, among: Among<'_>, round: f64) -> bool {
             k += 1.0;
         }
         cuts.push(tb);
-        let at = |t: f64| if tb > ta { a.lerp(b, (t - ta) / (tb - ta)) } else { a };
+        let at = |t: f64| {
+            if tb > ta {
+                a.lerp(b, (t - ta) / (tb - ta))
+            } else {
+                a
+            }
+        };
         cuts.windows(2).all(|w| {
             ppide_sipp::clear(
                 among.obstacles,
@@ -244,7 +250,13 @@ pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Plan
     let clock = std::time::Instant::now();
     let (outcome, expansions) = search(&mut field, &lattice, q.speed, bounds, target);
     if std::env::var_os("PPIDE_DEBUG").is_some() {
-        eprintln!("search {:.0} us exp {expansions} states {} queries {} found {}", clock.elapsed().as_secs_f64()*1e6, field.states(), field.queries, matches!(outcome, Outcome::Found(..)));
+        eprintln!(
+            "search {:.0} us exp {expansions} states {} queries {} found {}",
+            clock.elapsed().as_secs_f64() * 1e6,
+            field.states(),
+            field.queries,
+            matches!(outcome, Outcome::Found(..))
+        );
     }
     let Outcome::Found(hops, estimate) = outcome else {
         return straight;

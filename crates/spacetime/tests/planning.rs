@@ -3,8 +3,8 @@
 
 use ppide_astar::GridAstar;
 use ppide_geometry::DVec2;
-use ppide_planner::{Forecast, SimConfig, TimedPath, run};
 use ppide_planner::judge::judge;
+use ppide_planner::{Forecast, SimConfig, TimedPath, run};
 use ppide_scene::{DynamicProblem, GenParams, Scenario, generate};
 use ppide_spacetime::{Moves, NoTrajectory, Settings, plan, reference_run, reference_run_with};
 use proptest::prelude::*;
