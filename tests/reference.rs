@@ -225,3 +225,27 @@ fn an_overtaking_pair_in_a_corridor_is_avoidable_with_the_margin() {
     assert_eq!(r["collisions"], 0, "{r}");
     assert!(r["min_clearance"].as_f64().unwrap() >= 0.1, "{r}");
 }
+
+#[test]
+fn bad_loop_options_are_one_error_line_naming_the_option_and_exit_code_2() {
+    for (extra, message) in [
+        (
+            ["--lookahead", "0.1"],
+            "error: lookahead: must be from 0.5 to 30",
+        ),
+        (["--horizon", "11"], "error: horizon: must be from 2 to 10"),
+        (["--alpha", "0"], "error: alpha: must be from 0.001 to 0.5"),
+        (
+            ["--alpha", "0.9"],
+            "error: alpha: must be from 0.001 to 0.5",
+        ),
+    ] {
+        let mut args = vec!["simulate", "-", "--predictor", "cv"];
+        args.extend(extra);
+        let o = ppide(&args, Some(OVERTAKING_PAIR));
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {}", stderr(&o));
+        let err = stderr(&o);
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.starts_with(message), "{extra:?}: {err}");
+    }
+}

@@ -64,6 +64,10 @@ pub struct LoopArgs {
     /// Seconds the receding mode plans ahead in space-time (0.5 to 30).
     #[arg(long, default_value_t = ppide_planner::DEFAULT_LOOKAHEAD)]
     lookahead: f64,
+    /// The receding mode's miscoverage: each prediction set holds the true position with
+    /// probability at least 1 - alpha (0.001 to 0.5).
+    #[arg(long, default_value_t = ppide_predict::conformal::DEFAULT_ALPHA)]
+    alpha: f64,
     /// Smooth PPIDE's path every round.
     #[arg(long)]
     smooth: bool,
@@ -148,6 +152,9 @@ impl LoopArgs {
         if !(0.5..=30.0).contains(&self.lookahead) {
             return Err(Failure::input("lookahead: must be from 0.5 to 30 seconds"));
         }
+        if !(0.001..=0.5).contains(&self.alpha) {
+            return Err(Failure::input("alpha: must be from 0.001 to 0.5"));
+        }
         let mut cfg = match planner {
             // The reference is no round planner: `reference_settings` configures it.
             DynPlanner::Spacetime => {
@@ -177,6 +184,7 @@ impl LoopArgs {
         cfg.noise_seed = self.noise_seed;
         cfg.horizon = self.horizon;
         cfg.lookahead = self.lookahead;
+        cfg.alpha = self.alpha;
         Ok(cfg)
     }
 }

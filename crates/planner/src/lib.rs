@@ -56,7 +56,7 @@ pub use judge::{Collision, SUBSTEP_MOVE};
 pub use ppide::{NEED_FLOOR, REPLAN_HYSTERESIS, RoundPlanner};
 pub use ppide_trace::{Outcome, RunReport, Safety, Trace, TraceRound, Violation};
 pub use timed::TimedPath;
-pub use uncertainty::{ERROR_WINDOW, PredictionErrors};
+pub use uncertainty::{ERROR_WINDOW, PredictionErrors, SET_GROWTH_ROUNDS, Uncertainty};
 
 use ppide_geometry::{DVec2, Obstacle};
 use ppide_motion::Pose;
@@ -96,6 +96,9 @@ pub struct SimConfig {
     pub horizon: usize,
     /// Seconds the receding-horizon planner plans ahead (`receding` mode).
     pub lookahead: f64,
+    /// The miscoverage of the receding mode's prediction sets: each holds the truth with
+    /// probability at least 1 − alpha.
+    pub alpha: f64,
 }
 
 impl std::fmt::Debug for SimConfig {
@@ -108,6 +111,7 @@ impl std::fmt::Debug for SimConfig {
             .field("sensor_noise", &self.sensor_noise)
             .field("horizon", &self.horizon)
             .field("lookahead", &self.lookahead)
+            .field("alpha", &self.alpha)
             .finish()
     }
 }
@@ -137,6 +141,7 @@ impl SimConfig {
             noise_seed: 1,
             horizon: DEFAULT_HORIZON,
             lookahead: DEFAULT_LOOKAHEAD,
+            alpha: ppide_predict::conformal::DEFAULT_ALPHA,
         }
     }
 

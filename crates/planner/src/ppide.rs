@@ -5,11 +5,12 @@
 use crate::candidates::{Candidate, Setting, candidates};
 use crate::choose::{Budget, Lookout, Needs, Verdict, choose, reaches, take_as_is};
 use crate::cspace::{PLAN_EXTRA, PlanningWorld, planning_world};
+use crate::forecast::Forecast;
 use crate::forecast::Forecaster;
 use crate::receding::{Ahead, RouteGuide, plan_ahead};
 use crate::sense::Sensor;
 use crate::timed::{TimedPath, advance};
-use crate::uncertainty::PredictionErrors;
+use crate::uncertainty::{PredictionErrors, Uncertainty};
 use crate::{Controller, Decision, RoundRecord, SimConfig};
 use ppide_geometry::path_length;
 use ppide_geometry::{DVec2, Workspace, World};
@@ -69,7 +70,7 @@ pub struct RoundPlanner {
     /// The robot's earlier positions, oldest first.
     trail: Vec<DVec2>,
     /// How wrong the predictions have been, per obstacle.
-    errors: PredictionErrors,
+    errors: Uncertainty,
     /// Rounds decided so far.
     round: usize,
 }
@@ -91,7 +92,7 @@ impl RoundPlanner {
         RoundPlanner {
             sensor: Sensor::new(cfg.sensor_noise, cfg.noise_seed),
             forecaster: Forecaster::new(cfg.forecast, n),
-            errors: PredictionErrors::new(n, cfg.horizon),
+            errors: Uncertainty::Recent(PredictionErrors::new(n, cfg.horizon)),
             cfg,
             remaining: None,
             previous: None,
@@ -114,6 +115,19 @@ impl RoundPlanner {
                 }
             }
             _ => self.cfg.horizon,
+        }
+    }
+
+    /// How the mode measures its predictions' errors: the timed mode's recent margins, the
+    /// receding mode's calibrated sets (nothing with exact prediction).
+    fn uncertainty(&self, p: &DynamicProblem) -> Uncertainty {
+        let n = p.obstacles.len();
+        let leads = self.lead_rounds(p.round) + self.lookout_rounds(p.round);
+        match (self.cfg.safety, self.cfg.forecast) {
+            (Safety::Receding, Forecast::Oracle) => Uncertainty::Exact,
+            (Safety::Receding, _) => Uncertainty::calibrated(n, self.cfg.alpha, leads, p.round)
+                .unwrap_or_else(|_| Uncertainty::Recent(PredictionErrors::new(n, leads))),
+            _ => Uncertainty::Recent(PredictionErrors::new(n, self.lead_rounds(p.round))),
         }
     }
 
@@ -181,7 +195,7 @@ impl RoundPlanner {
     fn sense_and_predict(&mut self, p: &DynamicProblem, t: f64) -> Predictions {
         if self.round == 0 {
             // The leads measured depend on the round length, known only now.
-            self.errors = PredictionErrors::new(p.obstacles.len(), self.lead_rounds(p.round));
+            self.errors = self.uncertainty(p);
         }
         let (sensed, present) = self.sensor.sense(&p.obstacles, t);
         let reach: Vec<f64> = p.obstacles.iter().map(|o| o.reach()).collect();
@@ -308,12 +322,7 @@ impl RoundPlanner {
         let guide = RouteGuide::new(plan.map(|pl| pl.path.as_slice()), p.goal, world, p.speed);
         let end = t + self.cfg.lookahead;
         let lookout = Lookout {
-            until: end
-                + if std::env::var_os("PPIDE_NOLOOKOUT").is_some() {
-                    0.0
-                } else {
-                    self.lookout_rounds(p.round) as f64 * p.round
-                },
+            until: end + self.lookout_rounds(p.round) as f64 * p.round,
             speed: p.speed,
             workspace: p.workspace,
         };
@@ -357,9 +366,6 @@ impl RoundPlanner {
                 (executed, false)
             }
             None => {
-                if std::env::var_os("PPIDE_DEBUG").is_some() {
-                    eprintln!("fallback at {t}");
-                }
                 let (m, v) = self.choose_motion(p, pred, world, plan, t, pos);
                 (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
             }

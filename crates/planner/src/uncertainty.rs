@@ -5,8 +5,15 @@
 //!
 //! With exact prediction (the oracle) every error is 0 and nothing is added; sensing noise
 //! shows up as error and is absorbed the same way.
+//!
+//! That is the `timed` mode's margin, kept as it was. The `receding` mode holds calibrated
+//! prediction sets instead ([`Uncertainty::Calibrated`]): around each predicted position, the
+//! radius that the conformal calibrator (`ppide_predict::conformal`) says holds the truth with
+//! probability 1 − α at that lead, plus, for a turning obstacle, its recent heading error times
+//! its reach (the sets cover the reference point only).
 
 use ppide_motion::Pose;
+use ppide_predict::conformal::{ConformalError, PredictionSets, Prior};
 use std::collections::VecDeque;
 
 /// Rounds of errors remembered per obstacle and lead.
@@ -15,6 +22,8 @@ pub const ERROR_WINDOW: usize = 10;
 /// The recent prediction errors of every obstacle.
 pub struct PredictionErrors {
     horizon: usize,
+    /// Count only the heading's part of each error (the calibrated sets cover the position).
+    heading_only: bool,
     /// Predictions of recent rounds, newest last: (round, per obstacle the poses 1..=H ahead,
     /// `None` for one that was not there to be predicted).
     made: VecDeque<(usize, Vec<Option<Vec<Pose>>>)>,
@@ -24,10 +33,14 @@ pub struct PredictionErrors {
 
 /// How far any point of a shape of `reach` is from where `predicted` put it, given it is at
 /// `actual`: the reference point's error plus the turn's (a turn by θ moves a point at distance
-/// r by at most r θ).
-fn error(predicted: &Pose, actual: &Pose, reach: f64) -> f64 {
-    predicted.position.distance(actual.position)
-        + (predicted.heading - actual.heading).abs() * reach
+/// r by at most r θ); with `heading_only`, the turn's alone.
+fn error(predicted: &Pose, actual: &Pose, reach: f64, heading_only: bool) -> f64 {
+    let turn = (predicted.heading - actual.heading).abs() * reach;
+    if heading_only {
+        turn
+    } else {
+        predicted.position.distance(actual.position) + turn
+    }
 }
 
 impl PredictionErrors {
@@ -35,6 +48,7 @@ impl PredictionErrors {
     pub fn new(n: usize, horizon: usize) -> PredictionErrors {
         PredictionErrors {
             horizon,
+            heading_only: false,
             made: VecDeque::new(),
             recent: vec![vec![VecDeque::new(); horizon]; n],
         }
@@ -58,7 +72,7 @@ impl PredictionErrors {
                 let Some(ahead) = ahead.as_ref().filter(|_| present[i]) else {
                     continue;
                 };
-                let e = error(&ahead[lead - 1], now, reach[i]);
+                let e = error(&ahead[lead - 1], now, reach[i], self.heading_only);
                 let q = &mut self.recent[i][lead - 1];
                 if q.len() == ERROR_WINDOW {
                     q.pop_front();
@@ -99,6 +113,103 @@ impl PredictionErrors {
             out.push(last);
         }
         out
+    }
+}
+
+/// Rounds of lead over which the receding mode's prediction sets grow; beyond, each keeps the
+/// radius of this lead. Every round replans, so only the first rounds of a plan are ever
+/// executed as planned; holding the full set at long leads made the robot timid (on held-out
+/// seeds 100001..100100 at 50 obstacles with AR: travel time 1.72× the reference's with sets
+/// growing over the whole lookahead, 1.26× at 3 rounds, and 96% collision-free at 1 round
+/// against 99% at 3). Tuned there; Table 3's seeds were not used.
+pub const SET_GROWTH_ROUNDS: usize = 3;
+
+/// How uncertain the predictions are, per obstacle and lead: the extra clearance the timed
+/// check and the receding planner hold against each obstacle.
+pub enum Uncertainty {
+    /// Exact prediction (the oracle): nothing is added.
+    Exact,
+    /// The `timed` mode's margins: the largest recent error at each lead.
+    Recent(PredictionErrors),
+    /// The `receding` mode's calibrated prediction sets for the positions, plus the recent
+    /// heading error times the reach.
+    Calibrated {
+        /// The conformal sets of the reference points.
+        sets: PredictionSets,
+        /// The heading's part of the errors.
+        turns: PredictionErrors,
+    },
+}
+
+impl Uncertainty {
+    /// Calibrated sets for `n` obstacles, miscoverage `alpha`, leads 1..=`leads` rounds of
+    /// `round` seconds, with the prior of `PRIOR_SPEED` (ppide_predict::conformal) m/s.
+    pub fn calibrated(
+        n: usize,
+        alpha: f64,
+        leads: usize,
+        round: f64,
+    ) -> Result<Uncertainty, ConformalError> {
+        let prior = Prior::Linear {
+            per_lead: ppide_predict::conformal::PRIOR_SPEED * round,
+        };
+        let mut turns = PredictionErrors::new(n, leads);
+        turns.heading_only = true;
+        Ok(Uncertainty::Calibrated {
+            sets: PredictionSets::new(n, alpha, leads.max(1), &prior)?,
+            turns,
+        })
+    }
+
+    /// Scores earlier predictions against the poses sensed in `round`.
+    pub fn observe(&mut self, round: usize, sensed: &[Pose], present: &[bool], reach: &[f64]) {
+        match self {
+            Uncertainty::Exact => {}
+            Uncertainty::Recent(e) => e.observe(round, sensed, present, reach),
+            Uncertainty::Calibrated { sets, turns } => {
+                let at: Vec<[f64; 2]> = sensed.iter().map(|p| p.position.to_array()).collect();
+                // The sensed poses are finite and as many as the obstacles: nothing to refuse.
+                let _ = sets.observe(round, &at, present);
+                turns.observe(round, sensed, present, reach);
+            }
+        }
+    }
+
+    /// Remembers the predictions made in `round`.
+    pub fn record(&mut self, round: usize, predicted: &[Option<Vec<Pose>>]) {
+        match self {
+            Uncertainty::Exact => {}
+            Uncertainty::Recent(e) => e.record(round, predicted),
+            Uncertainty::Calibrated { sets, turns } => {
+                let present: Vec<bool> = predicted.iter().map(Option::is_some).collect();
+                let at: Vec<Vec<[f64; 2]>> = predicted
+                    .iter()
+                    .map(|a| a.iter().flatten().map(|p| p.position.to_array()).collect())
+                    .collect();
+                let _ = sets.record(round, &at, &present);
+                turns.record(round, predicted);
+            }
+        }
+    }
+
+    /// The extra clearance against obstacle `i` at leads 1..=`leads` rounds, never decreasing
+    /// with lead.
+    pub fn extra(&self, i: usize, leads: usize) -> Vec<f64> {
+        match self {
+            Uncertainty::Exact => vec![0.0; leads],
+            Uncertainty::Recent(e) => e.extra(i, leads),
+            Uncertainty::Calibrated { sets, turns } => {
+                let turn = turns.extra(i, leads);
+                let mut last: f64 = 0.0;
+                (0..leads)
+                    .map(|k| {
+                        let r = sets.radius(i, (k + 1).min(sets.leads()).min(SET_GROWTH_ROUNDS));
+                        last = last.max(r + turn[k]);
+                        last
+                    })
+                    .collect()
+            }
+        }
     }
 }
 
