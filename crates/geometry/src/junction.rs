@@ -384,7 +384,20 @@ impl Junction {
     /// wedge `w`: the closed wedge holds both the direction toward `p` and its extension beyond
     /// the centre, as every leg of a shortest path that bends here does.
     pub fn tangent(&self, w: Wedge, p: DVec2) -> bool {
-        self.arc_admits(w.0, Dir::Toward(p)) && self.arc_admits(w.0, Dir::Away(p))
+        match self.rays.len() {
+            // A lone ray (a segment's end): its one free wedge is the whole circle.
+            1 if !self.solid => true,
+            // Two rays: the wedge holds every direction but those strictly inside the other arc
+            // (narrower than π), and its extension, those strictly inside the opposite arc. Two
+            // orientation tests instead of the slot searches below; the same answer.
+            2 if !self.solid && !self.occupied[w.0] => {
+                let (from, to) = (self.rays[w.0], self.rays[(w.0 + 1) % 2]);
+                let d = Dir::Toward(p);
+                let (a, b) = (cross(self.at, to, d), cross(self.at, d, from));
+                !(a > 0 && b > 0) && !(a < 0 && b < 0)
+            }
+            _ => self.arc_admits(w.0, Dir::Toward(p)) && self.arc_admits(w.0, Dir::Away(p)),
+        }
     }
 
     /// The free wedges wider than π: the only wedges a shortest path can bend in (a bend in a

@@ -128,9 +128,9 @@ const SEGMENT_SHARE: f64 = 0.3;
 /// Coordinates are rounded to this many decimals so the files stay readable.
 const DECIMALS: f64 = 1000.0;
 /// Placement attempts per obstacle before it is shrunk.
-const ATTEMPTS: usize = 400;
+pub(crate) const ATTEMPTS: usize = 400;
 
-fn round(x: f64) -> f64 {
+pub(crate) fn round(x: f64) -> f64 {
     (x * DECIMALS).round() / DECIMALS
 }
 

@@ -4,7 +4,8 @@
 //! [`ObstacleSpec`]s (segments and polygons). [`Scenario::from_json`] parses it, refusing unknown
 //! fields and naming the field path of any error; [`Scenario::validate`] turns it into a
 //! [`Problem`] (a `ppide_geometry::World` plus start and goal) or a [`ScenarioError`] that names
-//! the offending field or obstacle index. [`generate`] makes seeded random scenarios.
+//! the offending field or obstacle index. [`generate`] makes seeded random scenarios; [`convex_field`], [`corridor`] and
+//! [`star`] make the other scene families of the performance comparison.
 //!
 //! ```
 //! use ppide_scene::Scenario;
@@ -28,12 +29,14 @@
 //! by its algorithm (ChaCha8), so the same seed gives the same scenario on every platform and
 //! version. This crate does no IO: callers hand it strings.
 
+mod families;
 mod generate;
 pub mod limits;
 mod model;
 #[cfg(feature = "proptest")]
 pub mod strategy;
 
+pub use families::{convex_field, corridor};
 pub use generate::{
     DEFAULT_MAX_OBSTACLE_SPEED, DEFAULT_SIZE, GenError, GenParams, MAX_GEN_SPEED, MIN_GEN_SIZE,
     generate, generate_polygons, star,

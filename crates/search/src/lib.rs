@@ -35,7 +35,7 @@ mod visgraph;
 pub use open::OpenEntry;
 pub use paper::{MAX_REPAIR_DEPTH, MAX_SEARCH_CALLS, PaperSearch};
 pub use smooth::shortcut;
-pub use visgraph::{Prepared, Visgraph, shortest_path};
+pub use visgraph::{MAX_PREPARED_EDGES, Prepared, Visgraph, shortest_path};
 
 use ppide_geometry::{DVec2, Defect, World, path_length};
 use std::fmt;
