@@ -49,4 +49,4 @@ pub use inflate::{
 pub use junction::{Junction, Sides, Wedge};
 pub use predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
 pub use shapes::{Aabb, Location, Obstacle, Polygon, Segment, ShapeError, Workspace, rigid};
-pub use world::{Defect, LegProfile, Memo, World, dis, path_length, ratio};
+pub use world::{Defect, LegProfile, Memo, PathFacts, World, dis, path_length, ratio};

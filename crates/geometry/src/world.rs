@@ -223,6 +223,11 @@ impl World {
         defect(&mut Memoised(self, memo), path)
     }
 
+    /// [`World::path_defect`] with answers the caller already holds (see [`PathFacts`]).
+    pub fn path_defect_with(&self, path: &[DVec2], facts: &mut impl PathFacts) -> Option<Defect> {
+        defect(facts, path)
+    }
+
     /// [`World::reach`], remembered in `memo` (used only with this world).
     pub fn reach_memo(&self, p: DVec2, q: DVec2, memo: &mut Memo) -> bool {
         *memo
@@ -232,31 +237,39 @@ impl World {
     }
 }
 
-/// What [`defect`] asks of a world: the three queries a path check is made of.
-trait Queries {
-    fn free(&mut self, x: DVec2) -> bool;
-    fn profile(&mut self, p: DVec2, q: DVec2) -> Option<LegProfile>;
-    fn sides(&mut self, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides;
+/// The answers a path check ([`World::path_defect`]) is made of, for a caller that already
+/// holds some of them (a prepared visibility graph tested its legs when it was built), indexed
+/// by the path's vertex or leg (leg i runs from vertex i to vertex i + 1). Every answer must be
+/// the one the world gives ([`World::point_is_free`], [`World::leg_profile`], and
+/// [`Junction::sides`] of [`World::junction`]); [`World::path_defect_with`] then returns what
+/// [`World::path_defect`] returns.
+pub trait PathFacts {
+    /// [`World::point_is_free`] of vertex `i`, at `x`.
+    fn point_is_free(&mut self, i: usize, x: DVec2) -> bool;
+    /// [`World::leg_profile`] of leg `i`, from `p` to `q`.
+    fn leg_profile(&mut self, i: usize, p: DVec2, q: DVec2) -> Option<LegProfile>;
+    /// [`Junction::sides`] of the junction at vertex `i`, at `x`.
+    fn sides(&mut self, i: usize, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides;
 }
 
 struct Direct<'a>(&'a World);
 
-impl Queries for Direct<'_> {
-    fn free(&mut self, x: DVec2) -> bool {
+impl PathFacts for Direct<'_> {
+    fn point_is_free(&mut self, _: usize, x: DVec2) -> bool {
         self.0.point_is_free(x)
     }
-    fn profile(&mut self, p: DVec2, q: DVec2) -> Option<LegProfile> {
+    fn leg_profile(&mut self, _: usize, p: DVec2, q: DVec2) -> Option<LegProfile> {
         self.0.leg_profile(p, q)
     }
-    fn sides(&mut self, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
+    fn sides(&mut self, _: usize, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
         self.0.junction(x).sides(from, to)
     }
 }
 
 struct Memoised<'a>(&'a World, &'a mut Memo);
 
-impl Queries for Memoised<'_> {
-    fn free(&mut self, x: DVec2) -> bool {
+impl PathFacts for Memoised<'_> {
+    fn point_is_free(&mut self, _: usize, x: DVec2) -> bool {
         let w = self.0;
         *self
             .1
@@ -264,7 +277,7 @@ impl Queries for Memoised<'_> {
             .entry(key1(x))
             .or_insert_with(|| w.point_is_free(x))
     }
-    fn profile(&mut self, p: DVec2, q: DVec2) -> Option<LegProfile> {
+    fn leg_profile(&mut self, _: usize, p: DVec2, q: DVec2) -> Option<LegProfile> {
         let w = self.0;
         *self
             .1
@@ -272,7 +285,7 @@ impl Queries for Memoised<'_> {
             .entry(key2(p, q))
             .or_insert_with(|| w.leg_profile(p, q))
     }
-    fn sides(&mut self, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
+    fn sides(&mut self, _: usize, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
         let w = self.0;
         self.1
             .junctions
@@ -282,16 +295,16 @@ impl Queries for Memoised<'_> {
     }
 }
 
-/// The body of [`World::path_defect`], over any [`Queries`].
-fn defect(w: &mut impl Queries, path: &[DVec2]) -> Option<Defect> {
+/// The body of [`World::path_defect`], over any [`PathFacts`].
+fn defect(w: &mut impl PathFacts, path: &[DVec2]) -> Option<Defect> {
     {
-        if let Some(i) = path.iter().position(|&x| !w.free(x)) {
+        if let Some(i) = (0..path.len()).find(|&i| !w.point_is_free(i, path[i])) {
             return Some(Defect::Vertex(i));
         }
         let n = path.len();
         let mut profiles = Vec::with_capacity(n.saturating_sub(1));
         for i in 0..n.saturating_sub(1) {
-            match w.profile(path[i], path[i + 1]) {
+            match w.leg_profile(i, path[i], path[i + 1]) {
                 Some(pr) => profiles.push(pr),
                 None => return Some(Defect::Leg(i)),
             }
@@ -301,7 +314,7 @@ fn defect(w: &mut impl Queries, path: &[DVec2]) -> Option<Defect> {
         for i in 0..n {
             let from = (i > 0 && path[i - 1] != path[i]).then(|| path[i - 1]);
             let to = (i + 1 < n && path[i + 1] != path[i]).then(|| path[i + 1]);
-            let here = w.sides(path[i], from, to) & run.unwrap_or(Sides::BOTH);
+            let here = w.sides(i, path[i], from, to) & run.unwrap_or(Sides::BOTH);
             if here.is_empty() {
                 return Some(if i == 0 {
                     Defect::Leg(0)

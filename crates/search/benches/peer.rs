@@ -12,7 +12,9 @@
 //! criterion medians in docs/performance.md. Bytes are the heap bytes a structure holds once
 //! built, counted by the allocator (`cap`), plus its own size. With `PEER_FACTS_ONLY=1` it
 //! prints the facts and stops; `PEER_SCENES=star,corridor` keeps only the scenes whose names
-//! contain one of the words.
+//! contain one of the words; `PEER_PROFILE=ours_query:100` runs one routine (`ours_query`,
+//! `ours_build_query`, `ours_prepare`, `polyanya_query`, `polyanya_build_query`) 100 times on
+//! every scene without criterion, for callgrind.
 //!
 //! `cargo bench -p ppide-search --bench peer` (or `cargo xtask perf`)
 
@@ -175,8 +177,37 @@ fn bench_peer(c: &mut Criterion, scenes: &[(&'static str, Problem)]) {
     group.finish();
 }
 
+/// Runs one routine `times` times on every scene (`PEER_PROFILE`, see the module docs).
+fn profile(spec: &str, scenes: &[(&'static str, Problem)]) {
+    let (routine, times) = spec.split_once(':').unwrap_or((spec, "1"));
+    let times: usize = times.parse().expect("PEER_PROFILE=routine:count");
+    for (_, p) in scenes {
+        let (ws, obstacles) = (*p.world.workspace(), p.world.obstacles().to_vec());
+        let prepared = Visgraph::prepare(&p.world);
+        let m = mesh(&p.world);
+        for _ in 0..times {
+            match routine {
+                "ours_query" => drop(black_box(prepared.query(p.start, p.goal))),
+                "ours_prepare" => drop(black_box(Visgraph::prepare(&p.world))),
+                "ours_build_query" => {
+                    let w = World::new(ws, obstacles.clone());
+                    drop(black_box(Visgraph.plan(&w, p.start, p.goal)));
+                }
+                "polyanya_query" => drop(black_box(m.path(v(p.start), v(p.goal)))),
+                "polyanya_build_query" => {
+                    drop(black_box(mesh(&p.world).path(v(p.start), v(p.goal))))
+                }
+                _ => panic!("PEER_PROFILE: unknown routine {routine}"),
+            }
+        }
+    }
+}
+
 fn main() {
     let scenes = scenes();
+    if let Ok(spec) = std::env::var("PEER_PROFILE") {
+        return profile(&spec, &scenes);
+    }
     for (name, p) in &scenes {
         println!("{}", facts(name, p));
     }

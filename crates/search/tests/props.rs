@@ -122,3 +122,46 @@ proptest! {
         check_optimum(&w, p, q)?;
     }
 }
+
+/// Random generated scenes (`ppide gen`: segments and polygons, 20 to 60 obstacles) and random
+/// start/goal pairs in them: one prepared graph answers every query as the one-shot plan does.
+fn check_prepared_on_generated(
+    seed: u64,
+    obstacles: usize,
+    ends: &[(f64, f64)],
+) -> Result<(), TestCaseError> {
+    let s = ppide_scene::generate(&ppide_scene::GenParams::new(obstacles, 4 * obstacles, seed));
+    let Ok(p) = s.map(|s| s.validate().expect("generated scenes validate")) else {
+        return Ok(());
+    };
+    let prepared = Visgraph::prepare(&p.world);
+    let points: Vec<DVec2> = ends
+        .iter()
+        .map(|&(x, y)| DVec2::new(x, y))
+        .filter(|&x| p.world.point_is_free(x))
+        .collect();
+    for pair in points.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        prop_assert_eq!(
+            prepared.query(a, b),
+            Visgraph.plan(&p.world, a, b),
+            "{:?} -> {:?}",
+            a,
+            b
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(16))]
+
+    #[test]
+    fn prepared_queries_equal_one_shot_plans_on_generated_scenes(
+        seed in 0u64..1_000_000,
+        obstacles in 20usize..=60,
+        ends in proptest::collection::vec((0.0f64..=100.0, 0.0f64..=100.0), 2..8),
+    ) {
+        check_prepared_on_generated(seed, obstacles, &ends)?;
+    }
+}

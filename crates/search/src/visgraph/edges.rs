@@ -4,7 +4,7 @@
 //! From a node u the sweep visits the node grid's cells ring by ring, outward. Each obstacle
 //! met on the way casts a *shadow* once every vertex of it lies nearer to u than the rings still
 //! to come: the open cone of directions strictly between its extreme vertices as seen from u
-//! (narrower than π, so u lies outside its convex hull). A leg from u in a shadowed direction to
+//! (narrower than a half turn, so u lies outside its convex hull). A leg from u in a shadowed direction to
 //! a node farther than the obstacle must cross the obstacle's interior (its vertices lie
 //! strictly on both sides of the leg's line, its interior is connected, and all of it lies
 //! between u and the node), or, for a segment, cross the segment properly: it is blocked, and
@@ -16,21 +16,27 @@
 //! when it is blocked for certain. Every other leg goes through the same exact test as a lazy
 //! edge of the one-shot search.
 
-use super::{End, Graph, edge, leaves};
+use super::{End, Graph, edge_profile, leaves};
+use ppide_geometry::LegProfile;
 use ppide_geometry::{DVec2, World, dis};
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
-use std::f64::consts::{PI, TAU};
 
 /// The most directed edges a prepared graph holds (12 bytes each: 48 MB). A world whose graph
 /// has more is prepared without them: its queries test edges lazily, as a one-shot plan does,
 /// and return the same paths.
 pub const MAX_PREPARED_EDGES: usize = 4_000_000;
 
-/// The relative angular margin by which shadows are shrunk, and a direction widened, before
-/// one is compared with the other: an angle computed from a difference of coordinates of
-/// magnitude M at distance d is off by at most about 2e-16 (1 + M / d) radians (one rounding of
-/// each coordinate difference, one of atan2), so 1e-12 (1 + M / d) is a thousand times that.
+/// Directions are *pseudo-angles* ([`direction`]): a monotone function of the angle, a
+/// whole turn being [`TURN`] and a half turn [`HALF`], one division instead of an `atan2`.
+pub(super) const TURN: f64 = 4.0;
+/// Half a turn in pseudo-angle units: the direction opposite `a` is `a ± HALF`.
+pub(super) const HALF: f64 = 2.0;
+/// The relative margin by which shadows are shrunk, and a direction widened, before one is
+/// compared with the other: a pseudo-angle computed from a difference of coordinates of
+/// magnitude M at distance d is off by at most about 4e-16 (1 + M / d) (one rounding of each
+/// coordinate difference, moving it by at most twice its share of the length, and one of the
+/// division), so 1e-12 (1 + M / d) is more than a thousand times that.
 pub(super) const ANGLE_SLACK: f64 = 1e-12;
 /// Relative margin on the distance comparisons of the sweep.
 pub(super) const DISTANCE_SLACK: f64 = 1e-9;
@@ -41,6 +47,8 @@ pub(super) struct Edges {
     first: Vec<u32>,
     to: Vec<u32>,
     len: Vec<f64>,
+    /// Each edge's [`World::leg_profile`], for checking the paths found.
+    profile: Vec<LegProfile>,
 }
 
 impl Edges {
@@ -48,7 +56,7 @@ impl Edges {
     /// [`MAX_PREPARED_EDGES`].
     pub(super) fn new(world: &World, graph: &Graph) -> Option<Edges> {
         let n = graph.nodes.len();
-        let mut pairs: Vec<(u32, u32)> = Vec::new();
+        let mut pairs: Vec<(u32, u32, LegProfile)> = Vec::new();
         let mut sweep = Sweep::new(world, graph);
         for u in 0..n {
             sweep.visible_from(u, &mut pairs);
@@ -56,17 +64,21 @@ impl Edges {
                 return None;
             }
         }
-        let mut rows: Vec<(u32, f64, u32)> = Vec::with_capacity(2 * pairs.len());
-        for &(u, v) in &pairs {
-            let len = dis(graph.nodes[u as usize].pos, graph.nodes[v as usize].pos);
-            rows.push((u, len, v));
-            rows.push((v, len, u));
+        let mut rows: Vec<(u32, f64, u32, LegProfile)> = Vec::with_capacity(2 * pairs.len());
+        for &(u, v, forth) in &pairs {
+            let (pu, pv) = (graph.nodes[u as usize].pos, graph.nodes[v as usize].pos);
+            let len = dis(pu, pv);
+            rows.push((u, len, v, forth));
+            // Legs are blocked or clear both ways; the profile of the way back is its own.
+            if let Some(back) = world.leg_profile(pv, pu) {
+                rows.push((v, len, u, back));
+            }
         }
         drop(pairs);
         rows.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)).then(a.2.cmp(&b.2)));
         let mut first = vec![0u32; n + 1];
-        for &(u, _, _) in &rows {
-            first[u as usize + 1] += 1;
+        for r in &rows {
+            first[r.0 as usize + 1] += 1;
         }
         for u in 0..n {
             first[u + 1] += first[u];
@@ -75,7 +87,15 @@ impl Edges {
             first,
             to: rows.iter().map(|r| r.2).collect(),
             len: rows.iter().map(|r| r.1).collect(),
+            profile: rows.iter().map(|r| r.3).collect(),
         })
+    }
+
+    /// The profile of edge u → v, if it is one.
+    pub(super) fn profile(&self, u: usize, v: usize) -> Option<LegProfile> {
+        let r = self.first[u] as usize..self.first[u + 1] as usize;
+        let k = self.to[r.clone()].iter().position(|&w| w as usize == v)?;
+        Some(self.profile[r.start + k])
     }
 
     /// The number of directed edges.
@@ -119,8 +139,8 @@ impl<'a> Sweep<'a> {
         }
     }
 
-    /// Appends (u, v) for every edge from node `u` to a node v > u.
-    fn visible_from(&mut self, u: usize, out: &mut Vec<(u32, u32)>) {
+    /// Appends (u, v, profile) for every edge from node `u` to a node v > u.
+    fn visible_from(&mut self, u: usize, out: &mut Vec<(u32, u32, LegProfile)>) {
         let graph = self.graph;
         let cells = &graph.cells;
         let here = graph.end(u);
@@ -137,7 +157,7 @@ impl<'a> Sweep<'a> {
             // against the rounding of cell assignment).
             let nearest = r.saturating_sub(2) as f64 * side * (1.0 - DISTANCE_SLACK);
             self.cast_shadows(pu, nearest);
-            if self.shadows.covers(-PI, PI) {
+            if self.shadows.covers(-HALF, HALF) {
                 return;
             }
             for c in ring(cu, ru, r, nx, ny) {
@@ -147,27 +167,29 @@ impl<'a> Sweep<'a> {
                     if there.0.obstacle != here.0.obstacle {
                         self.meet(there.0.obstacle, stamp, pu);
                     }
-                    if v > u && there.0.pos != pu && self.is_edge(here, there) {
-                        out.push((u as u32, v as u32));
+                    if v > u && there.0.pos != pu {
+                        if let Some(profile) = self.edge(here, there) {
+                            out.push((u as u32, v as u32, profile));
+                        }
                     }
                 }
             }
         }
     }
 
-    /// Whether the leg from `here` to `there` is an edge: tangent at `here`, not shadowed, and
-    /// the exact test holds.
-    fn is_edge(&self, here: End<'_>, there: End<'_>) -> bool {
+    /// The leg's profile if the leg from `here` to `there` is an edge: tangent at `here`, not
+    /// shadowed, and the exact test holds.
+    fn edge(&self, here: End<'_>, there: End<'_>) -> Option<LegProfile> {
         let (pu, pv) = (here.0.pos, there.0.pos);
         if !leaves(here, pv) {
-            return false;
+            return None;
         }
         let d = pv - pu;
-        let (theta, m) = (d.y.atan2(d.x), slack(self.magnitude, d.length()));
+        let (theta, m) = (direction(d), slack(self.magnitude, d.length()));
         if self.shadows.covers(theta - m, theta + m) {
-            return false;
+            return None;
         }
-        edge(self.world, here, there)
+        edge_profile(self.world, here, there)
     }
 
     /// Records obstacle `i` as met by the sweep from `pu` (once per sweep).
@@ -205,7 +227,8 @@ impl<'a> Sweep<'a> {
 }
 
 /// The cone of directions from `pu` strictly between the extreme points of `vs`, shrunk by
-/// the margin, as (first direction, width); `None` when it is not narrower than π (or `pu` is
+/// the margin, as (first direction, width); `None` when it is not narrower than a half turn
+/// (or `pu` is
 /// one of the points). `magnitude` bounds the coordinates (for the margin).
 pub(super) fn cone(pu: DVec2, vs: &[DVec2], magnitude: f64) -> Option<(f64, f64)> {
     let mut near = f64::INFINITY;
@@ -217,20 +240,34 @@ pub(super) fn cone(pu: DVec2, vs: &[DVec2], magnitude: f64) -> Option<(f64, f64)
             return None;
         }
         near = near.min(l);
-        angles.push(d.y.atan2(d.x));
+        angles.push(direction(d));
     }
     angles.sort_unstable_by(f64::total_cmp);
     // The cone starts after the widest gap between consecutive directions.
     let k = angles.len();
-    let (mut gap, mut from) = (angles[0] + TAU - angles[k - 1], angles[0]);
+    let (mut gap, mut from) = (angles[0] + TURN - angles[k - 1], angles[0]);
     for w in angles.windows(2) {
         if w[1] - w[0] > gap {
             (gap, from) = (w[1] - w[0], w[1]);
         }
     }
-    let width = TAU - gap;
+    let width = TURN - gap;
     let m = slack(magnitude, near);
-    (width + 4.0 * m < PI && width > 2.0 * m).then_some((from + m, width - 2.0 * m))
+    (width + 4.0 * m < HALF && width > 2.0 * m).then_some((from + m, width - 2.0 * m))
+}
+
+/// The pseudo-angle of direction `d` in [−2, 2): 0 along +x, 1 along +y, −1 along −y, ±2
+/// along −x, strictly increasing counter-clockwise in between ("diamond angle").
+pub(super) fn direction(d: DVec2) -> f64 {
+    let (x, y) = (d.x, d.y);
+    let s = x.abs() + y.abs();
+    if y >= 0.0 {
+        if x >= 0.0 { y / s } else { 2.0 - y / s }
+    } else if x < 0.0 {
+        -2.0 - y / s
+    } else {
+        y / s
+    }
 }
 
 /// The angular margin of a direction toward a point at `distance` (see [`ANGLE_SLACK`]).
@@ -286,9 +323,9 @@ impl Shadows {
     /// Adds the directions from `from` to `from + width` (width < π), wrapping at π.
     fn add(&mut self, from: f64, width: f64) {
         let to = from + width;
-        if to > PI {
-            self.insert(from, PI);
-            self.insert(-PI, to - TAU);
+        if to > HALF {
+            self.insert(from, HALF);
+            self.insert(-HALF, to - TURN);
         } else {
             self.insert(from, to);
         }
@@ -308,11 +345,11 @@ impl Shadows {
 
     /// Whether every direction from `lo` to `hi` is shadowed (the range may wrap at ±π).
     fn covers(&self, lo: f64, hi: f64) -> bool {
-        if lo < -PI {
-            return self.covers_within(lo + TAU, PI) && self.covers_within(-PI, hi);
+        if lo < -HALF {
+            return self.covers_within(lo + TURN, HALF) && self.covers_within(-HALF, hi);
         }
-        if hi > PI {
-            return self.covers_within(lo, PI) && self.covers_within(-PI, hi - TAU);
+        if hi > HALF {
+            return self.covers_within(lo, HALF) && self.covers_within(-HALF, hi - TURN);
         }
         self.covers_within(lo, hi)
     }
@@ -325,6 +362,7 @@ impl Shadows {
 
 #[cfg(test)]
 mod tests {
+    use super::super::edge;
     use super::*;
     use ppide_scene::strategy::{config, continuous_world, grid_world};
     use proptest::prelude::*;
@@ -367,18 +405,33 @@ mod tests {
     #[test]
     fn shadows_merge_and_wrap() {
         let mut s = Shadows::default();
-        s.add(0.0, 1.0);
-        s.add(2.0, 1.0);
-        assert!(s.covers(0.1, 0.9) && !s.covers(0.5, 2.5));
-        s.add(0.5, 2.0);
-        assert!(s.covers(0.0, 3.0));
-        s.add(3.0, 1.0);
-        assert!(s.covers(3.1, PI) && s.covers(-PI, 4.0 - TAU));
-        assert!(s.covers(3.1, 3.2 + 0.1) && !s.covers(-PI, -1.0));
-        s.add(4.0 - TAU, 2.0);
-        assert!(!s.covers(-PI, PI));
-        s.add(-PI, 3.2);
-        assert!(s.covers(-PI, PI));
+        s.add(0.0, 0.5);
+        s.add(1.0, 0.5);
+        assert!(s.covers(0.1, 0.4) && !s.covers(0.3, 1.2));
+        s.add(0.25, 1.0);
+        assert!(s.covers(0.0, 1.5));
+        s.add(1.5, 1.0);
+        assert!(s.covers(1.6, HALF) && s.covers(-HALF, 2.5 - TURN));
+        assert!(s.covers(1.9, 2.1) && !s.covers(-HALF, -1.0));
+        s.add(2.5 - TURN, 1.0);
+        assert!(!s.covers(-HALF, HALF));
+        s.add(-HALF, 2.1);
+        assert!(s.covers(-HALF, HALF));
+    }
+
+    #[test]
+    fn pseudo_angles_increase_counter_clockwise() {
+        let turn: Vec<f64> = (0..64)
+            .map(|k| {
+                let a = -std::f64::consts::PI + (k as f64 + 0.5) * std::f64::consts::TAU / 64.0;
+                direction(DVec2::new(a.cos(), a.sin()))
+            })
+            .collect();
+        assert!(turn.windows(2).all(|w| w[0] < w[1]), "{turn:?}");
+        assert_eq!(direction(DVec2::X), 0.0);
+        assert_eq!(direction(DVec2::Y), 1.0);
+        assert_eq!(direction(-DVec2::Y), -1.0);
+        assert_eq!(direction(-DVec2::X), HALF);
     }
 
     #[test]

@@ -45,7 +45,8 @@ use edges::Edges;
 pub use edges::MAX_PREPARED_EDGES;
 use ends::EndShadows;
 use ppide_geometry::{
-    DVec2, Junction, Obstacle, SegmentsMeet, Sides, Wedge, World, dis, segments_meet,
+    DVec2, Junction, LegProfile, Obstacle, PathFacts, SegmentsMeet, Sides, Wedge, World, dis,
+    segments_meet,
 };
 use std::collections::BinaryHeap;
 
@@ -104,7 +105,20 @@ pub fn shortest_path(world: &World, start: DVec2, goal: DVec2) -> Option<Vec<DVe
     if world.reach(start, goal) {
         return Some(vec![start, goal]);
     }
-    search(world, &Graph::new(world), None, start, goal)
+    let graph = Graph::new(world);
+    let ids = search(world, &graph, None, start, goal)?;
+    Some(positions(&graph, &ids, start, goal))
+}
+
+/// The points of a path of node ids (0: start, 1: goal).
+fn positions(graph: &Graph, ids: &[usize], start: DVec2, goal: DVec2) -> Vec<DVec2> {
+    ids.iter()
+        .map(|&k| match k {
+            0 => start,
+            1 => goal,
+            _ => graph.nodes[k - 2].pos,
+        })
+        .collect()
 }
 
 struct Node {
@@ -220,14 +234,64 @@ impl Prepared<'_> {
     pub fn query(&self, start: DVec2, goal: DVec2) -> Result<Plan, PlanError> {
         let world = self.world;
         check_endpoints(world, start, goal)?;
-        let path = if start == goal {
-            vec![start]
-        } else if world.reach(start, goal) {
-            vec![start, goal]
-        } else {
-            search(world, &self.graph, self.edges.as_ref(), start, goal).ok_or(PlanError::NoPath)?
+        if start == goal {
+            return verified(world, start, goal, Plan::new(vec![start]));
+        }
+        if world.reach(start, goal) {
+            return verified(world, start, goal, Plan::new(vec![start, goal]));
+        }
+        let edges = self.edges.as_ref();
+        let ids = search(world, &self.graph, edges, start, goal).ok_or(PlanError::NoPath)?;
+        let path = positions(&self.graph, &ids, start, goal);
+        let Some(edges) = edges else {
+            return verified(world, start, goal, Plan::new(path));
         };
-        verified(world, start, goal, Plan::new(path))
+        // The check of every path, with the legs and junctions the graph holds.
+        let mut facts = Held {
+            world,
+            graph: &self.graph,
+            edges,
+            ids: &ids,
+        };
+        match world.path_defect_with(&path, &mut facts) {
+            None => Ok(Plan::new(path)),
+            Some(d) => Err(PlanError::InvalidPath(d)),
+        }
+    }
+}
+
+/// A prepared path's [`PathFacts`]: the world's answers, those about the graph's own nodes and
+/// edges as the graph holds them (computed by the same calls when it was built).
+struct Held<'a> {
+    world: &'a World,
+    graph: &'a Graph,
+    edges: &'a Edges,
+    /// The path's node ids (0: start, 1: goal).
+    ids: &'a [usize],
+}
+
+impl PathFacts for Held<'_> {
+    fn point_is_free(&mut self, _: usize, x: DVec2) -> bool {
+        self.world.point_is_free(x)
+    }
+
+    fn leg_profile(&mut self, i: usize, p: DVec2, q: DVec2) -> Option<LegProfile> {
+        let (u, v) = (self.ids[i], self.ids[i + 1]);
+        if u >= 2 && v >= 2 {
+            if let Some(profile) = self.edges.profile(u - 2, v - 2) {
+                return Some(profile);
+            }
+        }
+        self.world.leg_profile(p, q)
+    }
+
+    fn sides(&mut self, i: usize, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
+        match self.ids[i] {
+            k if k >= 2 => {
+                self.graph.junctions[self.graph.nodes[k - 2].junction as usize].sides(from, to)
+            }
+            _ => self.world.junction(x).sides(from, to),
+        }
     }
 }
 
@@ -245,14 +309,15 @@ const BOUNDS: [f64; 5] = [
 /// Relative margin on every bound test, far above the rounding of a sum of lengths.
 const MARGIN: f64 = 1e-9;
 
-/// Bounded A* rounds with growing bounds until a path is found or none can exist.
+/// Bounded A* rounds with growing bounds until a path is found or none can exist; the path as
+/// node ids (0: start, 1: goal).
 fn search(
     world: &World,
     graph: &Graph,
     edges: Option<&Edges>,
     start: DVec2,
     goal: DVec2,
-) -> Option<Vec<DVec2>> {
+) -> Option<Vec<usize>> {
     let q = Query {
         world,
         graph,
@@ -329,19 +394,24 @@ fn sides((n, j): End<'_>, other: DVec2, leaving: bool) -> Sides {
 
 /// Whether the leg u → v is an edge of the graph (the cheap tests first).
 fn edge(world: &World, u: End<'_>, v: End<'_>) -> bool {
+    edge_profile(world, u, v).is_some()
+}
+
+/// [`edge`], with the leg's profile when it is one.
+fn edge_profile(world: &World, u: End<'_>, v: End<'_>) -> Option<LegProfile> {
     let (pu, pv) = (u.0.pos, v.0.pos);
     if !leaves(u, pv) || !leaves(v, pu) || guarded(u.0, pu, pv) || guarded(v.0, pu, pv) {
-        return false;
+        return None;
     }
-    let Some(profile) = world.leg_profile(pu, pv) else {
-        return false;
-    };
-    profile.admits(sides(u, pv, true), sides(v, pu, false))
+    let profile = world.leg_profile(pu, pv)?;
+    profile
+        .admits(sides(u, pv, true), sides(v, pu, false))
+        .then_some(profile)
 }
 
 /// How one bounded A* run ended.
 enum Round {
-    Found(Vec<DVec2>),
+    Found(Vec<usize>),
     /// No path within the bound, and some node was cut off by it.
     Bounded,
     /// No path at all: nothing was cut off.
@@ -540,12 +610,12 @@ impl Query<'_> {
         });
     }
 
-    fn path(&self, parent: &[usize]) -> Vec<DVec2> {
-        let mut path = vec![self.ends[1].pos];
+    fn path(&self, parent: &[usize]) -> Vec<usize> {
+        let mut path = vec![1];
         let mut k = 1;
         while k != 0 {
             k = parent[k];
-            path.push(self.pos(k));
+            path.push(k);
         }
         path.reverse();
         path
