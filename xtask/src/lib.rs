@@ -6,6 +6,7 @@ pub mod fresh;
 pub mod fuzz;
 pub mod paper;
 pub mod pedestrians;
+pub mod perf;
 pub mod pictures;
 pub mod predictor_tables;
 pub mod table3;

@@ -394,7 +394,7 @@ impl Junction {
                 let (from, to) = (self.rays[w.0], self.rays[(w.0 + 1) % 2]);
                 let d = Dir::Toward(p);
                 let (a, b) = (cross(self.at, to, d), cross(self.at, d, from));
-                !(a > 0 && b > 0) && !(a < 0 && b < 0)
+                !((a > 0 && b > 0) || (a < 0 && b < 0))
             }
             _ => self.arc_admits(w.0, Dir::Toward(p)) && self.arc_admits(w.0, Dir::Away(p)),
         }

@@ -9,7 +9,8 @@
 //! Before the timings it prints one `facts` line per scene (tab-separated: name, obstacles,
 //! vertices, nodes, edges, the bytes our prepared graph holds, the bytes of our world, the
 //! bytes of polyanya's mesh, both path lengths), which `cargo xtask perf` puts beside the
-//! criterion medians in docs/performance.md. Bytes are the heap bytes a structure holds once
+//! criterion medians in docs/performance.md, and a `load` line (the load average) before and
+//! after. Bytes are the heap bytes a structure holds once
 //! built, counted by the allocator (`cap`), plus its own size. With `PEER_FACTS_ONLY=1` it
 //! prints the facts and stops; `PEER_SCENES=star,corridor` keeps only the scenes whose names
 //! contain one of the words; `PEER_PROFILE=ours_query:100` runs one routine (`ours_query`,
@@ -149,15 +150,21 @@ fn bench_peer(c: &mut Criterion, scenes: &[(&'static str, Problem)]) {
     group.warm_up_time(Duration::from_secs(1));
     for (name, p) in scenes {
         let (ws, obstacles) = (*p.world.workspace(), p.world.obstacles().to_vec());
+        // Criterion's fewest samples where one sample takes a second or more (the large scenes'
+        // preparation, polyanya on the stars), so that a run stays within about 15 minutes.
+        let slow = name.contains("1000") || name.contains("star");
+        group.sample_size(if slow { 10 } else { 100 });
         group.bench_function(BenchmarkId::new("ours_build_query", name), |b| {
             b.iter(|| {
                 let w = World::new(ws, obstacles.clone());
                 Visgraph.plan(&w, black_box(p.start), p.goal).unwrap()
             })
         });
+        group.sample_size(10);
         group.bench_function(BenchmarkId::new("ours_prepare", name), |b| {
             b.iter(|| Visgraph::prepare(black_box(&p.world)))
         });
+        group.sample_size(if slow { 10 } else { 100 });
         let prepared = Visgraph::prepare(&p.world);
         group.bench_function(BenchmarkId::new("ours_query", name), |b| {
             b.iter(|| prepared.query(black_box(p.start), p.goal).unwrap())
@@ -203,7 +210,16 @@ fn profile(spec: &str, scenes: &[(&'static str, Problem)]) {
     }
 }
 
+/// The one-minute load average (Linux), for the record of a run.
+fn load() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().map(str::to_string))
+        .unwrap_or_else(|| "unknown".into())
+}
+
 fn main() {
+    println!("load\t{}", load());
     let scenes = scenes();
     if let Ok(spec) = std::env::var("PEER_PROFILE") {
         return profile(&spec, &scenes);
@@ -217,4 +233,5 @@ fn main() {
     let mut c = Criterion::default().configure_from_args();
     bench_peer(&mut c, &scenes);
     c.final_summary();
+    println!("load\t{}", load());
 }

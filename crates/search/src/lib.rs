@@ -4,8 +4,9 @@
 //! path1 and path2, around the obstacles that cut pq; the shorter wins), made safe by checking
 //! every leg with reach and repairing it, and [`Visgraph`], the exact Euclidean shortest path,
 //! the reference every other planner is judged against. Both return a [`Plan`]. For a static
-//! world queried many times, [`Visgraph::prepare`] builds the optimum's graph nodes once and
-//! [`Prepared::query`] answers each start/goal pair as [`Visgraph::plan`] would.
+//! world queried many times, [`Visgraph::prepare`] builds the optimum's visibility graph (its
+//! nodes and every edge between them) once and [`Prepared::query`] answers each start/goal pair
+//! as [`Visgraph::plan`] would, bit for bit.
 //!
 //! ```
 //! use ppide_geometry::{DVec2, Obstacle, Segment, Workspace, World};

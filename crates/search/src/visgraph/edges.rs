@@ -2,19 +2,19 @@
 //! around each node.
 //!
 //! From a node u the sweep visits the node grid's cells ring by ring, outward. Each obstacle
-//! met on the way casts a *shadow* once every vertex of it lies nearer to u than the rings still
-//! to come: the open cone of directions strictly between its extreme vertices as seen from u
-//! (narrower than a half turn, so u lies outside its convex hull). A leg from u in a shadowed direction to
-//! a node farther than the obstacle must cross the obstacle's interior (its vertices lie
-//! strictly on both sides of the leg's line, its interior is connected, and all of it lies
-//! between u and the node), or, for a segment, cross the segment properly: it is blocked, and
-//! no exact test is needed. When the shadows cover every direction, nothing beyond can be seen
-//! and the sweep stops.
+//! met on the way casts a *shadow* once every vertex of it lies nearer to u than the rings
+//! still to come: the open cone of directions strictly between its extreme vertices as seen
+//! from u (narrower than a half turn, so u lies outside its convex hull). A leg from u in a
+//! shadowed direction to a node farther than the obstacle must cross the obstacle's interior
+//! (its vertices lie strictly on both sides of the leg's line, its interior is connected, and
+//! all of it lies between u and the node), or, for a segment, cross the segment properly: it
+//! is blocked, and no exact test is needed. When the shadows cover every direction, nothing
+//! beyond can be seen and the sweep stops.
 //!
 //! Shadows are a floating-point filter in front of the exact edge test, so they are shrunk by
-//! a margin ([`ANGLE_SLACK`]) far wider than the rounding of the angles: a leg is skipped only
-//! when it is blocked for certain. Every other leg goes through the same exact test as a lazy
-//! edge of the one-shot search.
+//! a margin ([`ANGLE_SLACK`]) far wider than the rounding of the directions: a leg is skipped
+//! only when it is blocked for certain. Every other leg goes through the same exact test as a
+//! lazy edge of the one-shot search.
 
 use super::{End, Graph, edge_profile, leaves};
 use ppide_geometry::LegProfile;
@@ -22,10 +22,11 @@ use ppide_geometry::{DVec2, World, dis};
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-/// The most directed edges a prepared graph holds (12 bytes each: 48 MB). A world whose graph
+/// The most directed edges a prepared graph holds (17 bytes each with its length and leg
+/// profile: 34 MB; building them needs about as much again for a moment). A world whose graph
 /// has more is prepared without them: its queries test edges lazily, as a one-shot plan does,
 /// and return the same paths.
-pub const MAX_PREPARED_EDGES: usize = 4_000_000;
+pub const MAX_PREPARED_EDGES: usize = 2_000_000;
 
 /// Directions are *pseudo-angles* ([`direction`]): a monotone function of the angle, a
 /// whole turn being [`TURN`] and a half turn [`HALF`], one division instead of an `atan2`.
@@ -55,12 +56,17 @@ impl Edges {
     /// Every edge between two of the graph's nodes; `None` when there are more than
     /// [`MAX_PREPARED_EDGES`].
     pub(super) fn new(world: &World, graph: &Graph) -> Option<Edges> {
+        Edges::at_most(world, graph, MAX_PREPARED_EDGES)
+    }
+
+    /// [`Edges::new`] with a cap of `cap` directed edges.
+    fn at_most(world: &World, graph: &Graph, cap: usize) -> Option<Edges> {
         let n = graph.nodes.len();
         let mut pairs: Vec<(u32, u32, LegProfile)> = Vec::new();
         let mut sweep = Sweep::new(world, graph);
         for u in 0..n {
             sweep.visible_from(u, &mut pairs);
-            if 2 * pairs.len() > MAX_PREPARED_EDGES {
+            if 2 * pairs.len() > cap {
                 return None;
             }
         }
@@ -167,10 +173,11 @@ impl<'a> Sweep<'a> {
                     if there.0.obstacle != here.0.obstacle {
                         self.meet(there.0.obstacle, stamp, pu);
                     }
-                    if v > u && there.0.pos != pu {
-                        if let Some(profile) = self.edge(here, there) {
-                            out.push((u as u32, v as u32, profile));
-                        }
+                    if v > u
+                        && there.0.pos != pu
+                        && let Some(profile) = self.edge(here, there)
+                    {
+                        out.push((u as u32, v as u32, profile));
                     }
                 }
             }
@@ -386,6 +393,28 @@ mod tests {
             prop_assert!(lens.windows(2).all(|l| l[0] <= l[1]));
         }
         Ok(())
+    }
+
+    #[test]
+    fn a_graph_over_the_cap_is_prepared_without_edges_and_answers_the_same() {
+        let p = ppide_scene::generate(&ppide_scene::GenParams::new(20, 80, 3))
+            .unwrap()
+            .validate()
+            .unwrap();
+        let graph = Graph::new(&p.world);
+        assert!(Edges::at_most(&p.world, &graph, 10).is_none());
+        let lazy = super::super::Prepared {
+            world: &p.world,
+            graph,
+            edges: None,
+        };
+        assert_eq!(lazy.edge_count(), None);
+        let full = crate::Visgraph::prepare(&p.world);
+        assert!(full.edge_count().unwrap() > 10);
+        use crate::Planner;
+        let one_shot = crate::Visgraph.plan(&p.world, p.start, p.goal);
+        assert_eq!(lazy.query(p.start, p.goal), one_shot);
+        assert_eq!(full.query(p.start, p.goal), one_shot);
     }
 
     proptest! {

@@ -4,9 +4,9 @@
 //! bins that all lie in shadows nearer than the leg's far end is blocked without the exact test.
 //!
 //! A bin records the nearest distance beyond which every direction in it is certainly blocked:
-//! the farthest vertex of an obstacle whose shadow (the open cone between its extreme vertices,
-//! narrower than a half turn, shrunk by the angular margin; see [`super::edges`] for why a leg in it is
-//! blocked) holds the whole bin. Only bins wholly inside a shadow are written, and a direction
+//! the farthest vertex of an obstacle whose shadow (the open cone between its extreme
+//! vertices, narrower than a half turn, shrunk by the angular margin; see [`super::edges`] for
+//! why a leg in it is blocked) holds the whole bin. Only bins wholly inside a shadow are written, and a direction
 //! is widened by the margin before its bins are read, so a leg is culled only when it is
 //! blocked for certain; the rest go to the exact test as before.
 

@@ -277,10 +277,11 @@ impl PathFacts for Held<'_> {
 
     fn leg_profile(&mut self, i: usize, p: DVec2, q: DVec2) -> Option<LegProfile> {
         let (u, v) = (self.ids[i], self.ids[i + 1]);
-        if u >= 2 && v >= 2 {
-            if let Some(profile) = self.edges.profile(u - 2, v - 2) {
-                return Some(profile);
-            }
+        if u >= 2
+            && v >= 2
+            && let Some(profile) = self.edges.profile(u - 2, v - 2)
+        {
+            return Some(profile);
         }
         self.world.leg_profile(p, q)
     }
