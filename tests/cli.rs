@@ -38,6 +38,7 @@ fn no_arguments_prints_the_comparison_table_and_writes_the_pictures() {
     for name in ["paper ", "paper+smooth", "visgraph"] {
         assert!(out.contains(name), "{out}");
     }
+    let err = stderr(&o);
     for file in [
         "ppide-default-plan.svg",
         "ppide-default-strip.svg",
@@ -47,7 +48,11 @@ fn no_arguments_prints_the_comparison_table_and_writes_the_pictures() {
             std::path::Path::new(&dir.at(file)).exists(),
             "{file} not written"
         );
-        assert!(out.contains(file), "the output says where {file} is");
+        assert!(
+            err.lines()
+                .any(|l| l.starts_with("wrote ") && l.contains(file)),
+            "stderr says where {file} is: {err}"
+        );
     }
 }
 
@@ -767,4 +772,457 @@ fn a_robot_steered_into_the_workspace_edge_stays_inside_and_arrives() {
     let r = simulate_report(&gen_dynamic("10", "50", "19"), &["--predictor", "ar"]);
     assert_eq!(r["reached"], true, "{r}");
     assert_eq!(r["collisions"], 0, "{r}");
+}
+
+#[test]
+fn a_mistyped_value_is_reported_as_clap_lays_it_out() {
+    let o = ppide(&["plan", "-", "--planner", "visgrap"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        stderr(&o),
+        "error: invalid value 'visgrap' for '--planner <PLANNER>'\n  [possible values: paper, \
+         visgraph, astar]\n\n  tip: a similar value exists: 'visgraph'\n\nFor more information, \
+         try '--help'.\n"
+    );
+    let o = ppide(&["plan"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o)
+            .starts_with("error: the following required arguments were not provided:\n  <FILE>\n"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn top_level_help_shows_what_ppide_does_not_how_it_is_built() {
+    let o = ppide(&["--help"], None);
+    assert!(o.status.success());
+    let help = stdout(&o);
+    assert!(
+        help.starts_with("Path planning for a mobile robot among linear and polygonal obstacles"),
+        "{help}"
+    );
+    assert!(!help.contains("The only crate that does IO"), "{help}");
+}
+
+#[test]
+fn plan_offers_grid_astar_beside_the_others() {
+    let len = |args: &[&str]| -> serde_json::Value {
+        let o = ppide(args, Some(SCENE));
+        assert!(o.status.success(), "{}", stderr(&o));
+        serde_json::from_str(&stdout(&o)).unwrap()
+    };
+    let best = len(&["plan", "-", "--planner", "visgraph"]);
+    let astar = len(&["plan", "-", "--planner", "astar"]);
+    let smooth = len(&["plan", "-", "--planner", "astar", "--smooth"]);
+    assert_eq!(
+        (astar["planner"].clone(), astar["smooth"].clone()),
+        ("astar".into(), false.into())
+    );
+    assert_eq!(smooth["smooth"], true);
+    let (b, a, s) = (
+        best["length"].as_f64().unwrap(),
+        astar["length"].as_f64().unwrap(),
+        smooth["length"].as_f64().unwrap(),
+    );
+    assert!(b <= s + 1e-9 && s <= a + 1e-9, "{b} {s} {a}");
+    let o = ppide(
+        &["plan", "-", "--planner", "astar", "--cell", "1e-5"],
+        Some(SCENE),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("error: cell: a grid of"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn every_file_written_is_named_on_stderr() {
+    let dir = TempDir::new("wrote");
+    let at = |name: &str| dir.at(name);
+    std::fs::write(at("d.json"), gen_dynamic("4", "14", "5")).unwrap();
+    let o = ppide(
+        &[
+            "simulate",
+            &at("d.json"),
+            "--predictor",
+            "cv",
+            "--trace",
+            &at("t.json"),
+            "--html",
+            &at("r.html"),
+            "--svg",
+            &at("s.svg"),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stderr(&o),
+        format!(
+            "wrote {}\nwrote {} (open it in a browser)\nwrote {}\n",
+            at("t.json"),
+            at("r.html"),
+            at("s.svg")
+        )
+    );
+    let o = ppide(
+        &[
+            "replay",
+            &at("t.json"),
+            "--html",
+            &at("r2.html"),
+            "--svg",
+            &at("s2.svg"),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stderr(&o),
+        format!(
+            "wrote {} (open it in a browser)\nwrote {}\n",
+            at("r2.html"),
+            at("s2.svg")
+        )
+    );
+    let o = ppide(&["plan", "-", "--svg", &at("p.svg")], Some(SCENE));
+    assert_eq!(stderr(&o), format!("wrote {}\n", at("p.svg")));
+}
+
+#[test]
+fn the_bench_radius_has_one_message_with_its_real_range() {
+    let message = "error: radius: must be a number from 0 to 3 m (the room the generator keeps \
+                   free around the start and goal)\n";
+    for radius in ["-0.5", "5", "NaN"] {
+        let o = ppide(&["bench", "--sims", "1", "--radius", radius], None);
+        assert_eq!(o.status.code(), Some(2), "{radius}");
+        assert_eq!(stderr(&o), message, "{radius}");
+    }
+}
+
+#[test]
+fn every_query_line_names_its_query_and_failures_set_the_exit_code() {
+    let dir = TempDir::new("queries");
+    let q = dir.at("q.json");
+    let run = |pairs: &str| {
+        std::fs::write(&q, pairs).unwrap();
+        let o = ppide(
+            &["plan", "-", "--planner", "visgraph,paper", "--queries", &q],
+            Some(SCENE),
+        );
+        let lines: Vec<serde_json::Value> = stdout(&o)
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+        (o, lines)
+    };
+    let (o, lines) = run("[[[5, 50], [95, 50]], [[10, 10], [90, 90]]]");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(lines[0]["planner"], "visgraph");
+    assert!(lines[0]["prepare_micros"].as_f64().is_some());
+    let queries: Vec<_> = lines[1..]
+        .iter()
+        .map(|l| (l["index"].clone(), l["planner"].clone()))
+        .collect();
+    assert_eq!(
+        queries,
+        [(0, "visgraph"), (1, "visgraph"), (0, "paper"), (1, "paper")]
+            .map(|(i, p)| (i.into(), p.into()))
+    );
+    assert_eq!(lines[2]["start"], serde_json::json!([10.0, 10.0]));
+    assert_eq!(lines[2]["goal"], serde_json::json!([90.0, 90.0]));
+    assert!(lines[2]["length"].as_f64().unwrap() >= 80.0 * 2f64.sqrt());
+    // Inside the polygon: bad input, exit code 2, after every line was printed.
+    let (o, lines) = run("[[[5, 50], [95, 50]], [[5, 50], [65, 50]]]");
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(lines.len(), 5);
+    assert_eq!(lines[2]["index"], 1);
+    assert_eq!(
+        lines[2]["error"],
+        "goal: outside the workspace or inside an obstacle"
+    );
+    assert_eq!(
+        stderr(&o),
+        "error: queries: 2 of 4 failed; bad input at index 1\n"
+    );
+}
+
+#[test]
+fn a_query_with_no_path_is_exit_code_1() {
+    let dir = TempDir::new("queries-nopath");
+    let q = dir.at("q.json");
+    // A pocket closed by a segment (as in unreachable_goal_is_exit_code_1); the query's goal
+    // is inside it.
+    std::fs::write(&q, "[[[5, 50], [87, 50]]]").unwrap();
+    let walled = r#"{"workspace": {"min": [0, 0], "max": [100, 100]}, "start": [5, 50], "goal": [50, 80],
+        "obstacles": [
+          {"kind": "polygon", "vertices": [[85, 40], [100, 40], [100, 60], [85, 60], [85, 52], [90, 52], [90, 48], [85, 48]]},
+          {"kind": "segment", "vertices": [[85, 48], [85, 52]]}]}"#;
+    let o = ppide(
+        &["plan", "-", "--planner", "visgraph", "--queries", &q],
+        Some(walled),
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let last: serde_json::Value = serde_json::from_str(stdout(&o).lines().last().unwrap()).unwrap();
+    assert_eq!(
+        (last["index"].clone(), last["error"].clone()),
+        (0.into(), "no path".into())
+    );
+    assert_eq!(
+        stderr(&o),
+        "error: queries: 1 of 1 failed; no path at index 0\n"
+    );
+}
+
+#[test]
+fn gen_writes_one_obstacle_a_line() {
+    let o = ppide(
+        &[
+            "gen",
+            "--obstacles",
+            "10",
+            "--vertices",
+            "50",
+            "--seed",
+            "1",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 12, "{text}");
+    assert!(lines[0].ends_with("\"obstacles\":["), "{}", lines[0]);
+    assert!(
+        lines[1..11].iter().all(|l| l.starts_with("{\"kind\":")),
+        "{text}"
+    );
+    assert_eq!(lines[11], "]}");
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["obstacles"].as_array().unwrap().len(), 10);
+    let o = ppide(&["plan", "-"], Some(&text));
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn evaluate_finds_the_bundled_benchmarks_from_any_folder() {
+    let dir = TempDir::new("bench-anywhere");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_ppide"))
+        .args(["evaluate", "--predictor", "cv", "--benchmark", "hotel"])
+        .current_dir(dir.at(""))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["benchmark"], "hotel");
+    assert_eq!(v["datasets"], serde_json::json!(["biwi_hotel.txt"]));
+    assert_eq!(v["windows"], 1197);
+    assert_eq!(format!("{:.3}", v["ade"].as_f64().unwrap()), "0.319");
+}
+
+#[test]
+fn evaluate_all_prints_each_benchmark_and_their_average() {
+    let o = ppide(
+        &["evaluate", "--predictor", "cv", "--benchmark", "all"],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let names: Vec<_> = lines
+        .iter()
+        .map(|l| l["benchmark"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["eth", "hotel", "univ", "zara1", "zara2", "average"]);
+    assert_eq!(
+        lines[2]["datasets"],
+        serde_json::json!(["students001.txt", "students003.txt"])
+    );
+    let mean = |key: &str| {
+        lines[..5]
+            .iter()
+            .map(|l| l[key].as_f64().unwrap())
+            .sum::<f64>()
+            / 5.0
+    };
+    assert_eq!(lines[5]["ade"].as_f64().unwrap(), mean("ade"));
+    assert_eq!(lines[5]["fde"].as_f64().unwrap(), mean("fde"));
+    let windows: u64 = lines[..5]
+        .iter()
+        .map(|l| l["windows"].as_u64().unwrap())
+        .sum();
+    assert_eq!(lines[5]["windows"], windows);
+    // Schöller et al. (RA-L 2020), constant velocity: average 0.53 / 1.15.
+    assert_eq!(
+        format!("{:.2} {:.2}", mean("ade"), mean("fde")),
+        "0.53 1.15"
+    );
+}
+
+#[test]
+fn evaluate_data_overrides_the_bundled_recordings() {
+    let dir = TempDir::new("bench-data");
+    std::fs::write(dir.at("biwi_hotel.txt"), tiny_pedestrians()).unwrap();
+    let o = ppide(
+        &[
+            "evaluate",
+            "--predictor",
+            "cv",
+            "--benchmark",
+            "hotel",
+            "--data",
+            &dir.at(""),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["windows"], 2);
+    assert!((v["ade"].as_f64().unwrap() - 3.75).abs() < 1e-12);
+    let o = ppide(
+        &[
+            "evaluate",
+            "--predictor",
+            "cv",
+            "--benchmark",
+            "eth",
+            "--data",
+            &dir.at(""),
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with(&format!("error: {}: ", dir.at("biwi_eth.txt"))),
+        "{}",
+        stderr(&o)
+    );
+    let o = ppide(&["evaluate", "--predictor", "cv"], None);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "a benchmark or a dataset is needed"
+    );
+}
+
+/// The rows of docs/output.md: (output, field) for every field a row names.
+fn documented_fields() -> Vec<(String, String)> {
+    let doc = include_str!("../docs/output.md");
+    let mut rows = Vec::new();
+    for line in doc.lines().filter(|l| l.starts_with("| `")) {
+        let cells: Vec<&str> = line.split(" | ").collect();
+        let output = cells[0].trim_start_matches("| ").replace('`', "");
+        for field in cells[1].split(", ") {
+            rows.push((output.clone(), field.trim_matches('`').to_string()));
+        }
+    }
+    rows
+}
+
+/// Fails naming every key of a JSON line that no row of `outputs` documents.
+fn assert_documented(line: &str, outputs: &[&str], rows: &[(String, String)]) {
+    let v: serde_json::Value = serde_json::from_str(line).unwrap();
+    for key in v.as_object().unwrap().keys() {
+        assert!(
+            rows.iter()
+                .any(|(o, f)| f == key && outputs.contains(&o.as_str())),
+            "docs/output.md does not document `{key}` of {outputs:?}: {line}"
+        );
+    }
+}
+
+/// The documented columns of a table output, in order, as words.
+fn documented_columns(output: &str, rows: &[(String, String)]) -> Vec<String> {
+    rows.iter()
+        .filter(|(o, _)| o == output)
+        .flat_map(|(_, f)| f.split_whitespace().map(str::to_string).collect::<Vec<_>>())
+        .collect()
+}
+
+#[test]
+fn every_printed_field_is_documented() {
+    let rows = documented_fields();
+    let dir = TempDir::new("fields");
+    let q = dir.at("q.json");
+    std::fs::write(&q, "[[[5, 50], [95, 50]], [[5, 50], [65, 50]]]").unwrap();
+    let o = ppide(
+        &["plan", "-", "--planner", "paper,visgraph,astar"],
+        Some(SCENE),
+    );
+    for line in stdout(&o).lines() {
+        assert_documented(line, &["plan"], &rows);
+    }
+    let o = ppide(
+        &["plan", "-", "--planner", "visgraph", "--queries", &q],
+        Some(SCENE),
+    );
+    for line in stdout(&o).lines() {
+        assert_documented(line, &["plan", "plan --queries"], &rows);
+    }
+    let scene = gen_dynamic("4", "14", "5");
+    let o = ppide(&["simulate", "-", "--predictor", "cv"], Some(&scene));
+    assert_documented(stdout(&o).trim(), &["simulate"], &rows);
+    let bench = [
+        "bench",
+        "--sims",
+        "1",
+        "--obstacles",
+        "4",
+        "--vertices",
+        "14",
+        "--predictor",
+        "cv",
+    ];
+    let o = ppide(&[&bench[..], &["--jsonl", "--reference"]].concat(), None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let outputs = ["simulate", "bench --jsonl", "bench --jsonl --reference"];
+    for line in stdout(&o).lines() {
+        assert_documented(line, &outputs, &rows);
+    }
+    let o = ppide(&[&bench[..], &["--reference"]].concat(), None);
+    let table = stdout(&o);
+    let headers: Vec<&str> = table.lines().filter(|l| l.starts_with("planner")).collect();
+    assert_eq!(headers.len(), 2, "{table}");
+    for (header, output) in headers
+        .iter()
+        .zip(["bench (table)", "bench --reference (table)"])
+    {
+        let words: Vec<&str> = header.split_whitespace().collect();
+        assert_eq!(words, documented_columns(output, &rows), "{output}");
+    }
+    let o = ppide(
+        &[
+            "evaluate",
+            "--predictor",
+            "cv",
+            "--benchmark",
+            "hotel",
+            "--history",
+            "2",
+        ],
+        None,
+    );
+    assert_documented(stdout(&o).trim(), &["evaluate"], &rows);
+    let o = ppide(
+        &["evaluate", "--predictor", "last", "--benchmark", "all"],
+        None,
+    );
+    let last = stdout(&o).lines().last().unwrap().to_string();
+    assert_documented(&last, &["evaluate", "evaluate --benchmark all"], &rows);
+    let o = ppide(&["predict", "--predictor", "cv", "--history", "1,2"], None);
+    assert_documented(stdout(&o).trim(), &["predict"], &rows);
+    let o = ppide(&["--out", &dir.at("")], None);
+    let header = stdout(&o)
+        .lines()
+        .find(|l| l.starts_with("planner"))
+        .unwrap()
+        .to_string();
+    let words: Vec<&str> = header.split_whitespace().collect();
+    assert_eq!(words, documented_columns("ppide (table)", &rows));
 }

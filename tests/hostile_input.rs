@@ -288,26 +288,44 @@ fn control_characters_in_echoed_input_stay_on_one_line() {
         "a\\nerror: b: unknown field",
     );
     refused(&["plan", "no\nsuch\nfile"], None, "no\\nsuch\\nfile:");
-    // clap's usage errors keep their conventional hint line after the one error line.
+    // clap's usage errors keep clap's layout, and what the user typed stays on its line.
     let o = ppide(&["simulate", "-", "--predictor", "a\nerror: b"], Some(""));
     assert_eq!(o.status.code(), Some(2));
     let err = stderr(&o);
     let lines: Vec<&str> = err.lines().collect();
-    assert_eq!(lines.len(), 2, "{err:?}");
     assert!(
         lines[0].starts_with("error: invalid value 'a\\nerror: b'"),
         "{err:?}"
     );
-    assert!(lines[1].starts_with("For more information"), "{err:?}");
+    assert_eq!(
+        lines.iter().filter(|l| l.starts_with("error:")).count(),
+        1,
+        "{err:?}"
+    );
+    assert_eq!(lines.last(), Some(&"For more information, try '--help'."));
 }
 
 #[test]
-fn clap_usage_errors_keep_their_hint_line() {
+fn clap_usage_errors_are_printed_as_clap_lays_them_out() {
     let o = ppide(&["plan", "--no-such-flag"], None);
     assert_eq!(o.status.code(), Some(2));
+    assert!(stdout(&o).is_empty());
+    assert_eq!(
+        stderr(&o),
+        "error: unexpected argument '--no-such-flag' found\n\n  tip: to pass '--no-such-flag' as \
+         a value, use '-- --no-such-flag'\n\nUsage: ppide plan [OPTIONS] <FILE>\n\nFor more \
+         information, try '--help'.\n"
+    );
+}
+
+#[test]
+fn a_huge_argument_is_cut_in_clap_errors_too() {
+    let value = "x".repeat(100_000);
+    let o = ppide(&["plan", "-", "--planner", &value], None);
+    assert_eq!(o.status.code(), Some(2));
     let err = stderr(&o);
-    assert!(err.starts_with("error: "), "{err}");
-    assert!(err.lines().count() <= 2, "{err}");
+    assert!(err.len() < 2000, "{} bytes", err.len());
+    assert!(err.contains("more characters)"), "{err}");
 }
 
 #[test]

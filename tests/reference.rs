@@ -26,7 +26,11 @@ fn simulate_spacetime_reaches_without_collision_and_traces_its_motion() {
     ];
     let o = ppide(&args, Some(&scene));
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stderr(&o).is_empty(), "{}", stderr(&o));
+    assert_eq!(
+        stderr(&o),
+        format!("wrote {trace}\nwrote {html} (open it in a browser)\n"),
+        "no note but the files written"
+    );
     let r = json(&stdout(&o));
     assert_eq!(r["planner"], "spacetime");
     assert_eq!(r["predictor"], "oracle");

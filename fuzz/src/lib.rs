@@ -280,7 +280,7 @@ fn assert_finite(value: &Value, what: &str) {
 
 /// The HTML replay and the SVG strip of a trace that `check_trace` accepted.
 fn draw(trace: &Trace) {
-    if let Err(e) = ppide_viz::replay_html("fuzz", trace) {
+    if let Err(e) = ppide_viz::replay_html("fuzz", trace, None) {
         panic!("replay_html refused a checked trace: {e}");
     }
     if let Err(e) = ppide_viz::strip_svg("fuzz", trace) {

@@ -174,12 +174,13 @@ fn crossing_replay(
     cfg: &SimConfig,
 ) -> Option<String> {
     let (_, p) = problems.iter().find(|(k, _)| *k == REPLAY.1)?;
-    let (_, Some(trace)) = run(p, cfg, true) else {
+    let (report, Some(trace)) = run(p, cfg, true) else {
         return None;
     };
     ppide_viz::replay_html(
         &format!("{name}, crossing {} (recorded pedestrians)", REPLAY.1),
         &trace,
+        Some(&report),
     )
     .ok()
 }

@@ -40,11 +40,13 @@ pub fn default_pictures() -> crate::Files {
         .and_then(|s| s.validate_dynamic())
     {
         let cfg = SimConfig::ppide(Forecast::Predictor(PredictorKind::Bp, Settings::default()));
-        if let (_, Some(trace)) = run(&p, &cfg, true) {
+        if let (report, Some(trace)) = run(&p, &cfg, true) {
             if let Ok(svg) = ppide_viz::strip_svg("default dynamic scenario", &trace) {
                 files.push(("docs/images/default-strip.svg".to_string(), svg));
             }
-            if let Ok(html) = ppide_viz::replay_html("default dynamic scenario", &trace) {
+            if let Ok(html) =
+                ppide_viz::replay_html("default dynamic scenario", &trace, Some(&report))
+            {
                 files.push(("docs/images/default-replay.html".to_string(), html));
             }
         }

@@ -74,15 +74,26 @@ pub struct LoopArgs {
     reference_moves: u8,
 }
 
-/// A non-negative finite number of metres, or the field's error.
-fn metres(field: &str, x: f64) -> Result<f64, Failure> {
-    if x.is_finite() && (0.0..=ppide_scene::limits::MAX_MAGNITUDE).contains(&x) {
+/// A finite number of metres from 0 to `max`, or the field's error naming that range (and why
+/// it ends there, if `why` says).
+fn metres_within(field: &str, x: f64, max: f64, why: &str) -> Result<f64, Failure> {
+    if x.is_finite() && (0.0..=max).contains(&x) {
         Ok(x)
     } else {
+        let shown = if max >= 1e6 {
+            format!("{max:e}")
+        } else {
+            format!("{max}")
+        };
         Err(Failure::input(format!(
-            "{field}: must be a number from 0 to 1e9 (metres)"
+            "{field}: must be a number from 0 to {shown} m{why}"
         )))
     }
+}
+
+/// A non-negative finite number of metres within the scenario limits, or the field's error.
+fn metres(field: &str, x: f64) -> Result<f64, Failure> {
+    metres_within(field, x, ppide_scene::limits::MAX_MAGNITUDE, "")
 }
 
 impl LoopArgs {
@@ -122,21 +133,7 @@ impl LoopArgs {
     /// The configuration, checked against a workspace of side lengths `extent` (the A* grid
     /// must fit [`ppide_astar::MAX_GRID_CELLS`]).
     fn config(&self, planner: DynPlanner, extent: [f64; 2]) -> Result<SimConfig, Failure> {
-        if let Some(c) = self.cell {
-            if !(c.is_finite() && c > 0.0) {
-                return Err(Failure::input("cell: must be a positive number"));
-            }
-            let cells = (extent[0] / c).ceil() * (extent[1] / c).ceil();
-            if planner == DynPlanner::Astar
-                && (cells.is_nan() || cells > ppide_astar::MAX_GRID_CELLS as f64)
-            {
-                return Err(Failure::input(format!(
-                    "cell: a grid of {c} m cells has {cells:e} cells here, more than the limit \
-                     of {}",
-                    ppide_astar::MAX_GRID_CELLS
-                )));
-            }
-        }
+        crate::plan::check_cell(self.cell, extent, planner == DynPlanner::Astar)?;
         if !(2..=10).contains(&self.horizon) {
             return Err(Failure::input("horizon: must be from 2 to 10 rounds"));
         }
@@ -172,6 +169,7 @@ impl LoopArgs {
     }
 }
 
+/// The options of `ppide simulate`.
 #[derive(Args)]
 pub struct SimulateArgs {
     /// Scenario file, or `-` for stdin.
@@ -192,6 +190,7 @@ pub struct SimulateArgs {
     svg: Option<String>,
 }
 
+/// The options of `ppide replay`.
 #[derive(Args)]
 pub struct ReplayArgs {
     /// A trace written by `ppide simulate --trace`.
@@ -207,16 +206,20 @@ pub struct ReplayArgs {
     svg: Option<String>,
 }
 
+/// Writes the replay and the strip asked for; the replay shows the run's outcome from
+/// `report`, or what the trace itself records of it.
 fn draw(
     name: &str,
     trace: &ppide_trace::Trace,
+    report: Option<&ppide_trace::RunReport>,
     html: Option<&String>,
     svg: Option<&String>,
 ) -> Result<(), Failure> {
     if let Some(path) = html {
         write_file(
             path,
-            &ppide_viz::replay_html(name, trace).map_err(|e| Failure::input(e.to_string()))?,
+            &ppide_viz::replay_html(name, trace, report)
+                .map_err(|e| Failure::input(e.to_string()))?,
         )?;
     }
     if let Some(path) = svg {
@@ -228,6 +231,7 @@ fn draw(
     Ok(())
 }
 
+/// `ppide replay`: checks a trace and draws it.
 pub fn replay(args: &ReplayArgs) -> Result<(), Failure> {
     let text = crate::plan::read_input(&args.trace)?;
     let de = &mut serde_json::Deserializer::from_str(&text);
@@ -258,6 +262,7 @@ pub fn replay(args: &ReplayArgs) -> Result<(), Failure> {
     draw(
         &display_name(&args.trace),
         &trace,
+        None,
         args.html.as_ref(),
         args.svg.as_ref(),
     )
@@ -286,47 +291,77 @@ fn check_trace_size(problem: &ppide_scene::DynamicProblem) -> Result<(), Failure
     Ok(())
 }
 
-pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
-    let (scenario, _) = load(&args.file)?;
+/// One run of `ppide simulate`: its report, the JSON line printed, and the trace if asked for.
+pub struct Simulation {
+    /// The run's report.
+    pub report: ppide_trace::RunReport,
+    /// The report as `ppide simulate` prints it.
+    pub line: String,
+    /// Every round, when asked for.
+    pub trace: Option<ppide_trace::Trace>,
+}
+
+/// Runs `ppide simulate` on a scenario's JSON `text` with `args` (its file is not read, nor
+/// are files written); `keep_trace` records every round.
+pub fn simulate_run(
+    text: &str,
+    args: &SimulateArgs,
+    keep_trace: bool,
+) -> Result<Simulation, Failure> {
+    let scenario =
+        ppide_scene::Scenario::from_json(text).map_err(|e| Failure::input(e.to_string()))?;
     let problem = scenario
         .validate_dynamic()
         .map_err(|e| Failure::input(e.to_string()))?;
     let extent = problem.workspace.max() - problem.workspace.min();
-    let wants_trace = args.trace.is_some() || args.html.is_some() || args.svg.is_some();
     let (report, trace) = if args.planner == DynPlanner::Spacetime {
         // The reference keeps no margin unless asked: collision-free by the judge's rules.
         let margin = args.common.margin.unwrap_or(0.0);
         let settings = args.common.reference_settings(&problem.workspace, margin)?;
-        if wants_trace {
+        if keep_trace {
             check_trace_size(&problem)?;
         }
-        let (run, trace) = ppide_spacetime::reference_run_with(&problem, &settings, wants_trace);
+        let (run, trace) = ppide_spacetime::reference_run_with(&problem, &settings, keep_trace);
         if let Some(why) = &run.failure {
             crate::warn(&format!("note: spacetime: {why}"));
         }
         (run.report, trace)
     } else {
         let cfg = args.common.config(args.planner, extent.to_array())?;
-        if wants_trace {
+        if keep_trace {
             check_trace_size(&problem)?;
         }
-        run(&problem, &cfg, wants_trace)
+        run(&problem, &cfg, keep_trace)
     };
-    if let Some(trace) = trace {
+    Ok(Simulation {
+        line: serde_json::to_string(&report).unwrap_or_default(),
+        report,
+        trace,
+    })
+}
+
+/// `ppide simulate`: prints the run's report and writes the files asked for.
+pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
+    let text = crate::plan::read_input(&args.file)?;
+    let wants_trace = args.trace.is_some() || args.html.is_some() || args.svg.is_some();
+    let sim = simulate_run(&text, args, wants_trace)?;
+    out!("{}", sim.line);
+    if let Some(trace) = &sim.trace {
         if let Some(path) = &args.trace {
-            write_file(path, &serde_json::to_string(&trace).unwrap_or_default())?;
+            write_file(path, &serde_json::to_string(trace).unwrap_or_default())?;
         }
         draw(
             &display_name(&args.file),
-            &trace,
+            trace,
+            Some(&sim.report),
             args.html.as_ref(),
             args.svg.as_ref(),
         )?;
     }
-    out!("{}", serde_json::to_string(&report).unwrap_or_default());
     Ok(())
 }
 
+/// The options of `ppide bench`.
 #[derive(Args)]
 pub struct BenchArgs {
     /// Number of random scenarios (seeds seed .. seed + sims).
@@ -354,8 +389,8 @@ pub struct BenchArgs {
     /// The fastest an obstacle moves, m/s.
     #[arg(long, default_value_t = SETUP.max_obstacle_speed)]
     max_obstacle_speed: f64,
-    /// The robot's radius, m (0: the paper's point robot; at most 3, the room the generator
-    /// keeps around the start and goal).
+    /// The robot's radius, m: from 0 (the paper's point robot) to 3 (the room the generator
+    /// keeps free around the start and goal).
     #[arg(long, default_value_t = 0.0)]
     radius: f64,
     /// One JSON line per run instead of the summary.
@@ -370,6 +405,7 @@ pub const MAX_BENCH_RADIUS: f64 = 3.0;
 /// The most runs one `ppide bench` may make (per planner); split bigger batches by seed range.
 pub const MAX_SIMS: u64 = 10_000;
 
+/// `ppide bench`: a batch of random dynamic scenes, summarised or one JSON line a run.
 pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
     let setup = bench_setup(args)?;
     let planners = if args.planner.is_empty() {
@@ -437,17 +473,17 @@ fn bench_setup(args: &BenchArgs) -> Result<Setup, Failure> {
     if args.seed.checked_add(args.sims).is_none() {
         return Err(Failure::input("seed: seed + sims overflows a 64-bit seed"));
     }
-    let setup = Setup {
+    let radius = metres_within(
+        "radius",
+        args.radius,
+        MAX_BENCH_RADIUS,
+        " (the room the generator keeps free around the start and goal)",
+    )?;
+    Ok(Setup {
         max_obstacle_speed: args.max_obstacle_speed,
-        radius: metres("radius", args.radius)?,
+        radius,
         ..SETUP
-    };
-    if setup.radius > MAX_BENCH_RADIUS {
-        return Err(Failure::input(format!(
-            "radius: at most {MAX_BENCH_RADIUS} m (the room kept free around the start and goal)"
-        )));
-    }
-    Ok(setup)
+    })
 }
 
 /// A progress bar on stderr for `len` runs, only when stderr is a terminal.

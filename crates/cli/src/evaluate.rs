@@ -2,8 +2,8 @@
 
 use crate::Failure;
 use crate::predict::{framing_parser, parse_predictor};
-use clap::Args;
-use ppide_pedestrians::{Input, MAX_BYTES, Method, Protocol, Recording, STANDARD};
+use clap::{Args, ValueEnum};
+use ppide_pedestrians::{BENCHMARKS, Input, MAX_BYTES, Method, Protocol, Recording, STANDARD};
 use ppide_predict::{Framing, PredictorKind, Settings};
 use serde::Serialize;
 use std::io::Read;
@@ -13,6 +13,7 @@ use std::path::PathBuf;
 /// before any is read.
 const MAX_DATASETS: usize = ppide_pedestrians::MAX_RECORDINGS;
 
+/// The options of `ppide evaluate`.
 #[derive(Args)]
 pub struct EvaluateArgs {
     /// The predictor: bp, rbf, ar, cv, ca, last or linear.
@@ -20,8 +21,21 @@ pub struct EvaluateArgs {
     predictor: PredictorKind,
     /// A recording: lines of frame, pedestrian id, x, y (metres), tab-separated. Repeat to pool
     /// several into one benchmark (UNIV is students001.txt and students003.txt).
-    #[arg(long = "dataset", required = true)]
+    #[arg(
+        long = "dataset",
+        required_unless_present = "benchmark",
+        conflicts_with = "benchmark"
+    )]
     datasets: Vec<PathBuf>,
+    /// A standard ETH/UCY benchmark, from the recordings built into ppide (or --data): one
+    /// JSON line; `all` prints each of the five, then their average (as the published tables
+    /// average over the benchmarks).
+    #[arg(long, value_enum)]
+    benchmark: Option<Benchmark>,
+    /// With --benchmark: read the recordings from this folder (files named as in
+    /// data/eth-ucy) instead of the built-in copies.
+    #[arg(long, value_name = "DIR", requires = "benchmark")]
+    data: Option<PathBuf>,
     /// Network framing (bp, rbf): window (input: the last W values) or time (input: the round
     /// number); default: time.
     #[arg(long, value_parser = framing_parser())]
@@ -44,8 +58,61 @@ pub struct EvaluateArgs {
     min_pedestrians: usize,
 }
 
+/// The standard ETH/UCY test sets (`ppide_pedestrians::BENCHMARKS`, in that order), or all.
+#[derive(Clone, Copy, ValueEnum, PartialEq, Eq, Debug)]
+pub enum Benchmark {
+    /// ETH: biwi_eth.txt.
+    Eth,
+    /// HOTEL: biwi_hotel.txt.
+    Hotel,
+    /// UNIV: students001.txt and students003.txt, pooled.
+    Univ,
+    /// ZARA1: crowds_zara01.txt.
+    Zara1,
+    /// ZARA2: crowds_zara02.txt.
+    Zara2,
+    /// Each of the five, then their average.
+    All,
+}
+
+/// The ETH/UCY recordings, built into the binary (2.4 MB) so that `--benchmark` works from any
+/// folder after `cargo install`; they keep their own terms (data/eth-ucy/README.md).
+const BUNDLED: [(&str, &[u8]); 6] = [
+    (
+        "biwi_eth.txt",
+        include_bytes!("../../../data/eth-ucy/biwi_eth.txt"),
+    ),
+    (
+        "biwi_hotel.txt",
+        include_bytes!("../../../data/eth-ucy/biwi_hotel.txt"),
+    ),
+    (
+        "crowds_zara01.txt",
+        include_bytes!("../../../data/eth-ucy/crowds_zara01.txt"),
+    ),
+    (
+        "crowds_zara02.txt",
+        include_bytes!("../../../data/eth-ucy/crowds_zara02.txt"),
+    ),
+    (
+        "students001.txt",
+        include_bytes!("../../../data/eth-ucy/students001.txt"),
+    ),
+    (
+        "students003.txt",
+        include_bytes!("../../../data/eth-ucy/students003.txt"),
+    ),
+];
+
+/// A benchmark's name and files.
+fn benchmark_files(index: usize) -> (String, &'static [&'static str]) {
+    let (name, files) = BENCHMARKS[index];
+    (name.to_lowercase(), files)
+}
+
 #[derive(Serialize)]
 struct EvaluateOutput {
+    benchmark: Option<String>,
     predictor: &'static str,
     framing: Option<String>,
     input: &'static str,
@@ -80,29 +147,116 @@ pub fn read_capped(path: &PathBuf) -> Result<Vec<u8>, Failure> {
     Ok(bytes)
 }
 
-pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
-    if args.datasets.len() > MAX_DATASETS {
-        return Err(Failure::input(format!(
-            "--dataset: {} files, at most {MAX_DATASETS} accepted",
-            args.datasets.len()
-        )));
+/// The average over the benchmarks of `--benchmark all`.
+#[derive(Serialize)]
+struct AverageOutput {
+    benchmark: &'static str,
+    predictor: &'static str,
+    framing: Option<String>,
+    input: &'static str,
+    history: usize,
+    benchmarks: Vec<String>,
+    windows: usize,
+    ade: f64,
+    fde: f64,
+}
+
+/// Recordings to pool, each with the name shown for it.
+type Sources = Vec<(String, Vec<u8>)>;
+
+/// The recordings of benchmark `index`: built in, or read from `data`.
+fn benchmark_sources(index: usize, data: Option<&PathBuf>) -> Result<Sources, Failure> {
+    let (_, files) = benchmark_files(index);
+    files
+        .iter()
+        .map(|f| match data {
+            Some(dir) => {
+                let path = dir.join(f);
+                Ok((path.display().to_string(), read_capped(&path)?))
+            }
+            None => BUNDLED
+                .iter()
+                .find(|(name, _)| name == f)
+                .map(|(name, bytes)| (name.to_string(), bytes.to_vec()))
+                .ok_or_else(|| Failure::input(format!("benchmark: {f} is not built in"))),
+        })
+        .collect()
+}
+
+/// What `ppide evaluate` prints: one JSON line, or with `--benchmark all` one per benchmark
+/// and their average.
+pub fn evaluate_lines(args: &EvaluateArgs) -> Result<Vec<String>, Failure> {
+    let Some(benchmark) = args.benchmark else {
+        if args.datasets.len() > MAX_DATASETS {
+            return Err(Failure::input(format!(
+                "--dataset: {} files, at most {MAX_DATASETS} accepted",
+                args.datasets.len()
+            )));
+        }
+        let sources = args
+            .datasets
+            .iter()
+            .map(|p| Ok((p.display().to_string(), read_capped(p)?)))
+            .collect::<Result<Sources, Failure>>()?;
+        let out = evaluate_sources(args, None, &sources)?;
+        return Ok(vec![serde_json::to_string(&out).unwrap_or_default()]);
+    };
+    let chosen: Vec<usize> = match benchmark {
+        Benchmark::All => (0..BENCHMARKS.len()).collect(),
+        one => vec![one as usize],
+    };
+    let mut lines = Vec::new();
+    let mut each = Vec::new();
+    for &index in &chosen {
+        let sources = benchmark_sources(index, args.data.as_ref())?;
+        let out = evaluate_sources(args, Some(benchmark_files(index).0), &sources)?;
+        lines.push(serde_json::to_string(&out).unwrap_or_default());
+        each.push(out);
     }
-    let mut recordings: Vec<Recording> = Vec::with_capacity(args.datasets.len());
-    for path in &args.datasets {
-        let bytes = read_capped(path)?;
-        let rec = ppide_pedestrians::parse(&bytes)
-            .map_err(|e| Failure::input(format!("{}: {e}", path.display())))?;
+    if benchmark == Benchmark::All {
+        let n = each.len() as f64;
+        let first = &each[0];
+        let average = AverageOutput {
+            benchmark: "average",
+            predictor: first.predictor,
+            framing: first.framing.clone(),
+            input: first.input,
+            history: first.history,
+            benchmarks: each.iter().filter_map(|e| e.benchmark.clone()).collect(),
+            windows: each.iter().map(|e| e.windows).sum(),
+            ade: each.iter().map(|e| e.ade).sum::<f64>() / n,
+            fde: each.iter().map(|e| e.fde).sum::<f64>() / n,
+        };
+        lines.push(serde_json::to_string(&average).unwrap_or_default());
+    }
+    Ok(lines)
+}
+
+/// `ppide evaluate`: prints [`evaluate_lines`].
+pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
+    for line in evaluate_lines(args)? {
+        out!("{line}");
+    }
+    Ok(())
+}
+
+/// One evaluation of the predictor of `args` on pooled recordings.
+fn evaluate_sources(
+    args: &EvaluateArgs,
+    benchmark: Option<String>,
+    sources: &Sources,
+) -> Result<EvaluateOutput, Failure> {
+    let mut recordings: Vec<Recording> = Vec::with_capacity(sources.len());
+    for (name, bytes) in sources {
+        let rec =
+            ppide_pedestrians::parse(bytes).map_err(|e| Failure::input(format!("{name}: {e}")))?;
         recordings.push(rec);
     }
     let protocol = Protocol {
         min_pedestrians: args.min_pedestrians,
         ..STANDARD
     };
-    let shown: Vec<String> = args
-        .datasets
-        .iter()
-        .map(|p| p.display().to_string())
-        .collect();
+    let shown: Vec<String> = sources.iter().map(|(name, _)| name.clone()).collect();
     let w = ppide_pedestrians::windows(&recordings, &protocol)
         .map_err(|e| Failure::input(format!("{}: {e}", shown.join(", "))))?;
     let method = Method {
@@ -123,7 +277,8 @@ pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
     let e = ppide_pedestrians::evaluate(&method, &w.tracks, &protocol)
         .map_err(|e| Failure::input(format!("{}: {e}", shown.join(", "))))?;
     let framing = method.framing_label();
-    let out = EvaluateOutput {
+    Ok(EvaluateOutput {
+        benchmark,
         predictor: method.kind.name(),
         framing: (!framing.is_empty()).then_some(framing),
         input: method.input.name(),
@@ -139,7 +294,5 @@ pub fn evaluate(args: &EvaluateArgs) -> Result<(), Failure> {
         median_ade: e.median_ade,
         median_fde: e.median_fde,
         micros_per_window: e.micros_per_window(),
-    };
-    out!("{}", serde_json::to_string(&out).unwrap_or_default());
-    Ok(())
+    })
 }

@@ -6,6 +6,7 @@ use clap::{Args, Subcommand};
 use ppide_pedestrians::ImportOptions;
 use std::path::PathBuf;
 
+/// The formats `ppide import` reads.
 #[derive(Subcommand)]
 pub enum ImportCommand {
     /// An ETH/UCY recording (lines of frame, pedestrian id, x, y): every pedestrian a disc on
@@ -26,6 +27,7 @@ fn point(s: &str) -> Result<[f64; 2], String> {
     }
 }
 
+/// The options of `ppide import eth-ucy`.
 #[derive(Args)]
 pub struct EthUcyArgs {
     /// The recording.
@@ -54,6 +56,7 @@ pub struct EthUcyArgs {
     to: Option<f64>,
 }
 
+/// `ppide import`: prints the recording as a scenario, one obstacle a line.
 pub fn import(cmd: &ImportCommand) -> Result<(), Failure> {
     let ImportCommand::EthUcy(args) = cmd;
     let bytes = read_capped(&args.file)?;
@@ -75,6 +78,6 @@ pub fn import(cmd: &ImportCommand) -> Result<(), Failure> {
     scenario
         .validate_dynamic()
         .map_err(|e| Failure::input(format!("{}: the scenario: {e}", args.file.display())))?;
-    out!("{}", scenario.to_json());
+    out!("{}", crate::plan::scenario_json(&scenario));
     Ok(())
 }

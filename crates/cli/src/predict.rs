@@ -18,6 +18,7 @@ pub fn framing_parser() -> impl TypedValueParser<Value = Framing> {
     PossibleValuesParser::new(Framing::ALL.map(Framing::name)).try_map(|s| s.parse::<Framing>())
 }
 
+/// The options of `ppide predict`.
 #[derive(Args)]
 pub struct PredictArgs {
     /// The predictor: bp, rbf, ar, cv, ca, last or linear.
@@ -52,6 +53,7 @@ struct PredictOutput {
     predictions: Vec<f64>,
 }
 
+/// `ppide predict`: prints the predictions as one JSON object.
 pub fn predict(args: &PredictArgs) -> Result<(), Failure> {
     let history: Vec<f64> = args
         .history

@@ -2,11 +2,14 @@
 //!
 //! - [`plan_svg`]: a workspace with its obstacles, start, goal and the path of every planner
 //!   asked for, each in its own colour with length and R in the legend (like the paper's
-//!   Fig. 1).
+//!   Fig. 1); [`disc_plan_svg`] for a disc robot, with the grown obstacles drawn faintly and
+//!   the robot's disc at the start and the goal.
 //! - [`strip_svg`]: four representative states of a dynamic run side by side, earlier poses
 //!   dotted and the current path solid with nodes (the paper's Fig. 4).
 //! - [`replay_html`]: one self-contained HTML file (inline SVG and a small script; no network,
-//!   fonts or libraries) that replays a run with play/pause, a slider and a speed control.
+//!   fonts or libraries) that replays a run in real time (1× is one simulated second a
+//!   second), the robot and the obstacles moving smoothly between rounds, with play/pause, a
+//!   slider, a speed control, a legend and, at the end, the run's outcome ([`outcome_text`]).
 //! - [`plot`]: line plots and histograms for the tables.
 //!
 //! ```
@@ -29,5 +32,5 @@ pub mod plot;
 mod replay;
 mod svg;
 
-pub use replay::{TraceError, TraceScenario, check_trace, replay_html, strip_svg};
-pub use svg::{PALETTE, PlannedPath, plan_svg};
+pub use replay::{TraceError, TraceScenario, check_trace, outcome_text, replay_html, strip_svg};
+pub use svg::{DiscRobot, PALETTE, PlannedPath, disc_plan_svg, plan_svg};

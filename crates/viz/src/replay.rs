@@ -2,7 +2,7 @@
 
 use crate::svg::{Frame, PALETTE, axes, esc};
 use ppide_geometry::{DVec2, rigid};
-use ppide_trace::Trace;
+use ppide_trace::{RunReport, Trace};
 use serde::{Serialize, Serializer};
 use std::fmt::{self, Write};
 
@@ -361,6 +361,8 @@ struct ReplayData<'a> {
     end: Cm,
     #[serde(rename = "endTime")]
     end_time: Num,
+    /// The run's outcome, shown when the playback reaches the end.
+    outcome: String,
     rounds: Vec<ReplayRound<'a>>,
 }
 
@@ -381,6 +383,8 @@ struct ReplayRound<'a> {
     path: Cm,
     /// The executed motion's points.
     x: Cm,
+    /// Their times.
+    xt: Cm,
     /// Waited (0 or 1).
     w: u8,
     /// Collisions.
@@ -390,7 +394,7 @@ struct ReplayRound<'a> {
 }
 
 /// The replay's data for a trace, as JSON.
-fn replay_data(trace: &Trace, f: &Frame) -> String {
+fn replay_data(trace: &Trace, f: &Frame, outcome: String) -> String {
     let data = ReplayData {
         scale: Num(f.scale),
         left: Num(f.left),
@@ -407,6 +411,7 @@ fn replay_data(trace: &Trace, f: &Frame) -> String {
             .collect(),
         end: Cm::of(trace.end),
         end_time: Num(trace.end_time),
+        outcome,
         rounds: trace
             .rounds
             .iter()
@@ -422,6 +427,7 @@ fn replay_data(trace: &Trace, f: &Frame) -> String {
                 }),
                 path: Cm::of(r.path.iter().flatten().copied()),
                 x: Cm::of(r.executed.iter().flat_map(|s| [s[1], s[2]])),
+                xt: Cm::of(r.executed.iter().map(|s| s[0])),
                 w: u8::from(r.waited),
                 c: r.collisions.len(),
                 a: &r.absent,
@@ -471,9 +477,58 @@ fn replay_svg(trace: &Trace, f: &Frame) -> String {
     svg
 }
 
+/// The run's outcome in words, as the replay shows it at the end: reached or not (and when),
+/// collisions, minimum clearance and R from `report`; without one, what the trace records
+/// (arrival, collisions, time; the clearance is the judge's and only the report has it).
+pub fn outcome_text(trace: &Trace, report: Option<&RunReport>) -> String {
+    let reached = report.map_or(trace.end == trace.goal, |r| r.reached);
+    let collisions = report.map_or_else(
+        || trace.rounds.iter().map(|r| r.collisions.len()).sum(),
+        |r| r.collisions,
+    );
+    let time = report.map_or(trace.end_time, |r| r.travel_time);
+    let mut text = if reached {
+        format!("Outcome: reached the goal at t = {time:.1} s")
+    } else {
+        format!(
+            "Outcome: did not reach the goal (stopped at t = {time:.1} s at ({:.2}, {:.2}))",
+            trace.end[0], trace.end[1]
+        )
+    };
+    let _ = write!(
+        text,
+        "; {collisions} collision{}",
+        if collisions == 1 { "" } else { "s" }
+    );
+    match report {
+        Some(r) => {
+            match r.min_clearance {
+                Some(c) => {
+                    let _ = write!(text, "; minimum clearance {c:.2} m");
+                }
+                None => text.push_str("; no obstacle was ever present"),
+            }
+            if reached {
+                let _ = write!(text, "; R = {:.4} ({:.1} m travelled)", r.ratio, r.length);
+            }
+        }
+        None => text.push_str(
+            " (the minimum clearance is in the run's report: `ppide simulate --html` shows it)",
+        ),
+    }
+    text.push('.');
+    text
+}
+
 /// A self-contained HTML replay of a run (the page in `replay.html`, its drawing and its
-/// data). Frames update element attributes in place.
-pub fn replay_html(name: &str, trace: &Trace) -> Result<String, TraceError> {
+/// data): real-time playback (1× is one simulated second a second) with the robot moved along
+/// its executed motion and the obstacles between their poses at the rounds' starts, and the
+/// outcome ([`outcome_text`], from `report` when given) shown at the end.
+pub fn replay_html(
+    name: &str,
+    trace: &Trace,
+    report: Option<&RunReport>,
+) -> Result<String, TraceError> {
     check_trace(trace, None)?;
     let (min, max) = (v2(trace.workspace[0]), v2(trace.workspace[1]));
     let f = Frame::new(min, max, 720.0, 60.0, 20.0);
@@ -482,20 +537,26 @@ pub fn replay_html(name: &str, trace: &Trace) -> Result<String, TraceError> {
     } else {
         ""
     };
+    let robot_key = if trace.radius > 0.0 {
+        format!("● robot (a disc of radius {} m)", trace.radius)
+    } else {
+        "● robot (a point)".to_string()
+    };
     let title = esc(&title_of(trace, name));
-    let (frames, last) = (
+    let (frames, end) = (
         trace.rounds.len().to_string(),
-        (trace.rounds.len() - 1).to_string(),
+        format!("{}", trace.end_time),
     );
     Ok(fill(
         TEMPLATE,
         &[
             ("TITLE", &title),
             ("FRAMES", &frames),
-            ("LAST", &last),
+            ("END", &end),
+            ("ROBOT_KEY", &esc(&robot_key)),
             ("SWEPT_KEY", swept_key),
             ("SVG", &replay_svg(trace, &f)),
-            ("DATA", &replay_data(trace, &f)),
+            ("DATA", &replay_data(trace, &f, outcome_text(trace, report))),
         ],
     ))
 }
@@ -515,10 +576,27 @@ mod tests {
 
     #[test]
     fn the_template_holds_every_key() {
-        for key in ["TITLE", "FRAMES", "LAST", "SWEPT_KEY", "SVG", "DATA"] {
+        let keys = [
+            "TITLE",
+            "FRAMES",
+            "END",
+            "ROBOT_KEY",
+            "SWEPT_KEY",
+            "SVG",
+            "DATA",
+        ];
+        for key in keys {
             assert!(TEMPLATE.contains(&format!("@{key}@")), "{key}");
         }
-        assert_eq!(TEMPLATE.matches('@').count(), 14, "only the keys use @");
+        let uses: usize = keys
+            .iter()
+            .map(|k| TEMPLATE.matches(&format!("@{k}@")).count())
+            .sum();
+        assert_eq!(
+            TEMPLATE.matches('@').count(),
+            2 * uses,
+            "only the keys use @"
+        );
     }
 
     #[test]

@@ -185,6 +185,16 @@ pub(crate) fn endpoints(out: &mut String, f: &Frame, start: DVec2, goal: DVec2) 
     );
 }
 
+/// A disc robot in a plan picture: its radius, and the obstacles grown by it (the
+/// configuration space its centre was planned in).
+#[derive(Debug, Clone, Copy)]
+pub struct DiscRobot<'a> {
+    /// The robot's radius, m.
+    pub radius: f64,
+    /// The obstacles grown by the radius (`ppide_scene::Problem::configuration_space`).
+    pub grown: &'a World,
+}
+
 /// The picture of a plan: workspace, obstacles, start (circle), goal (square), and one path per
 /// planner in its own colour, with length and R in the legend.
 pub fn plan_svg(
@@ -194,9 +204,63 @@ pub fn plan_svg(
     goal: DVec2,
     paths: &[PlannedPath],
 ) -> String {
+    plan_picture(title, world, None, start, goal, paths)
+}
+
+/// The picture of a disc robot's plan: as [`plan_svg`], with the grown obstacles drawn faintly
+/// (where the robot's centre may not go, so the path touches them and not the obstacles) and
+/// the robot's disc at the start and the goal.
+pub fn disc_plan_svg(
+    title: &str,
+    world: &World,
+    robot: DiscRobot<'_>,
+    start: DVec2,
+    goal: DVec2,
+    paths: &[PlannedPath],
+) -> String {
+    plan_picture(title, world, Some(robot), start, goal, paths)
+}
+
+/// The grown obstacles, faint and dashed, under everything else.
+fn grown_obstacles(out: &mut String, f: &Frame, grown: &World) {
+    for (i, o) in grown.obstacles().iter().enumerate() {
+        let pts: Vec<DVec2> = match o {
+            Obstacle::Linear(s) => s.ends().to_vec(),
+            Obstacle::Planar(p) => p.vertices().to_vec(),
+        };
+        let _ = write!(
+            out,
+            r##"<polygon class="grown" data-index="{i}" points="{}" fill="#9a9a9a" fill-opacity="0.18" stroke="#888" stroke-dasharray="3 2"/>"##,
+            f.pts(&pts)
+        );
+    }
+}
+
+/// The robot's disc at the start and at the goal.
+fn robot_discs(out: &mut String, f: &Frame, radius: f64, start: DVec2, goal: DVec2) {
+    for p in [start, goal] {
+        let _ = write!(
+            out,
+            r##"<circle class="robot-disc" cx="{:.2}" cy="{:.2}" r="{:.2}" fill="#000" fill-opacity="0.12" stroke="#000"/>"##,
+            f.x(p.x),
+            f.y(p.y),
+            radius * f.scale
+        );
+    }
+}
+
+fn plan_picture(
+    title: &str,
+    world: &World,
+    robot: Option<DiscRobot<'_>>,
+    start: DVec2,
+    goal: DVec2,
+    paths: &[PlannedPath],
+) -> String {
     let ws = world.workspace();
     let f = Frame::new(ws.min(), ws.max(), 640.0, 60.0, 40.0);
-    let legend_h = 22.0 * paths.len() as f64 + 10.0;
+    let rows = paths.len() + usize::from(robot.is_some());
+    let legend_h = 22.0 * rows as f64 + 10.0;
     let (w, h) = (f.width() + 90.0, f.height() + 90.0 + legend_h);
     let mut out = String::new();
     let _ = write!(
@@ -219,9 +283,52 @@ pub fn plan_svg(
         f.height()
     );
     axes(&mut out, &f);
+    if let Some(r) = robot {
+        grown_obstacles(&mut out, &f, r.grown);
+    }
     for (i, o) in world.obstacles().iter().enumerate() {
         obstacle_el(&mut out, &f, o, i, "");
     }
+    paths_el(&mut out, &f, paths);
+    if let Some(r) = robot {
+        robot_discs(&mut out, &f, r.radius, start, goal);
+    }
+    endpoints(&mut out, &f, start, goal);
+    let ly = f.top + f.height() + 48.0;
+    for (k, p) in paths.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        let len = path_length(&p.path);
+        let r = ratio(len, start, goal);
+        let y = ly + 22.0 * k as f64;
+        let _ = write!(
+            out,
+            r#"<g class="legend"><line x1="{:.2}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="{colour}" stroke-width="3"/><text x="{:.2}" y="{:.2}" font-size="13">{}: length {len:.2} m, R = {r:.4}</text></g>"#,
+            f.left,
+            f.left + 30.0,
+            f.left + 38.0,
+            y + 4.0,
+            esc(&p.name)
+        );
+    }
+    if let Some(r) = robot {
+        let y = ly + 22.0 * paths.len() as f64;
+        let _ = write!(
+            out,
+            r##"<g class="legend"><circle cx="{:.2}" cy="{y:.2}" r="7" fill="#000" fill-opacity="0.12" stroke="#000"/><rect x="{:.2}" y="{:.2}" width="12" height="10" fill="#9a9a9a" fill-opacity="0.18" stroke="#888" stroke-dasharray="3 2"/><text x="{:.2}" y="{:.2}" font-size="13">robot: a disc of radius {} m, at the start and the goal; faint: the obstacles grown by it, where its centre may not go</text></g>"##,
+            f.left + 7.0,
+            f.left + 18.0,
+            y - 5.0,
+            f.left + 38.0,
+            y + 4.0,
+            fmt_tick(r.radius)
+        );
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
+/// Every planner's path in its own colour, with its nodes.
+fn paths_el(out: &mut String, f: &Frame, paths: &[PlannedPath]) {
     for (k, p) in paths.iter().enumerate() {
         let colour = PALETTE[k % PALETTE.len()];
         let dash = if k >= PALETTE.len() {
@@ -244,23 +351,4 @@ pub fn plan_svg(
             );
         }
     }
-    endpoints(&mut out, &f, start, goal);
-    let ly = f.top + f.height() + 48.0;
-    for (k, p) in paths.iter().enumerate() {
-        let colour = PALETTE[k % PALETTE.len()];
-        let len = path_length(&p.path);
-        let r = ratio(len, start, goal);
-        let y = ly + 22.0 * k as f64;
-        let _ = write!(
-            out,
-            r#"<g class="legend"><line x1="{:.2}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="{colour}" stroke-width="3"/><text x="{:.2}" y="{:.2}" font-size="13">{}: length {len:.2} m, R = {r:.4}</text></g>"#,
-            f.left,
-            f.left + 30.0,
-            f.left + 38.0,
-            y + 4.0,
-            esc(&p.name)
-        );
-    }
-    out.push_str("</svg>\n");
-    out
 }

@@ -5,7 +5,8 @@ use ppide_planner::{Forecast, Safety, SimConfig, Trace, TraceRound, run};
 use ppide_scene::Scenario;
 use ppide_search::{PaperSearch, Planner, Visgraph};
 use ppide_viz::{
-    PlannedPath, TraceError, TraceScenario, check_trace, plan_svg, replay_html, strip_svg,
+    DiscRobot, PlannedPath, TraceError, TraceScenario, check_trace, disc_plan_svg, outcome_text,
+    plan_svg, replay_html, strip_svg,
 };
 
 fn v(x: f64, y: f64) -> DVec2 {
@@ -79,7 +80,7 @@ fn plan_svg_of_the_small_scene_matches_the_golden_file() {
     assert_eq!(svg, want, "plan SVG changed: review, then UPDATE_GOLDEN=1");
 }
 
-fn default_trace(safety: Safety) -> Trace {
+fn default_run(safety: Safety) -> (ppide_planner::RunReport, Trace) {
     let s = Scenario::from_json(include_str!("../../cli/src/default_dynamic.json")).unwrap();
     let p = s.validate_dynamic().unwrap();
     let cfg = SimConfig::ppide(Forecast::Predictor(
@@ -87,7 +88,109 @@ fn default_trace(safety: Safety) -> Trace {
         Default::default(),
     ))
     .safety(safety);
-    run(&p, &cfg, true).1.unwrap()
+    let (report, trace) = run(&p, &cfg, true);
+    (report, trace.unwrap())
+}
+
+fn default_trace(safety: Safety) -> Trace {
+    default_run(safety).1
+}
+
+#[test]
+fn a_disc_robots_plan_shows_the_grown_obstacles_and_its_disc_at_start_and_goal() {
+    let w = small_world();
+    let grown = World::new(
+        *w.workspace(),
+        ppide_geometry::inflate_all(w.obstacles(), 0.5),
+    );
+    let (p, q) = (v(1., 5.), v(19., 5.));
+    let path = Visgraph.plan(&grown, p, q).unwrap().path;
+    let robot = DiscRobot {
+        radius: 0.5,
+        grown: &grown,
+    };
+    let paths = [PlannedPath {
+        name: "visgraph".into(),
+        path,
+    }];
+    let svg = disc_plan_svg("disc", &w, robot, p, q, &paths);
+    let doc = roxmltree::Document::parse(&svg).expect("well-formed XML");
+    assert_eq!(count(&doc, "grown"), 2);
+    assert_eq!(count(&doc, "obstacle"), 2);
+    let discs: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("robot-disc"))
+        .collect();
+    assert_eq!(discs.len(), 2, "at the start and the goal");
+    // 640 px for 20 m: a 0.5 m radius is 16 px.
+    assert_eq!(discs[0].attribute("r"), Some("16.00"));
+    assert!(svg.contains("robot: a disc of radius 0.5 m"));
+    // The grown obstacles are drawn under the originals.
+    assert!(svg.find("class=\"grown\"").unwrap() < svg.find("class=\"obstacle").unwrap());
+    // A point robot's picture has neither.
+    let point = plan_svg("point", &w, p, q, &paths);
+    assert!(!point.contains("grown") && !point.contains("robot-disc"));
+}
+
+#[test]
+fn the_replay_names_robot_start_and_goal_and_holds_the_outcome() {
+    let (report, trace) = default_run(Safety::Timed);
+    let html = replay_html("default", &trace, Some(&report)).unwrap();
+    let key = &html[html.find("class=\"key\"").unwrap()..];
+    let key = &key[..key.find("</div>").unwrap()];
+    for needle in [
+        "● robot (a point)",
+        "● start",
+        "■ goal",
+        "obstacle",
+        "predicted",
+    ] {
+        assert!(key.contains(needle), "{needle}: {key}");
+    }
+    let outcome = outcome_text(&trace, Some(&report));
+    assert!(html.contains(&serde_json::to_string(&outcome).unwrap()));
+    assert!(html.contains("id=\"outcome\""));
+    assert!(html.contains("1× = real time"));
+    assert!(report.reached, "the default run arrives");
+    assert_eq!(
+        outcome,
+        format!(
+            "Outcome: reached the goal at t = {:.1} s; {} collision{}; minimum clearance {:.2} m; R = {:.4} ({:.1} m travelled).",
+            report.travel_time,
+            report.collisions,
+            if report.collisions == 1 { "" } else { "s" },
+            report.min_clearance.unwrap(),
+            report.ratio,
+            report.length
+        )
+    );
+    // From the trace alone: the same arrival, time and collisions; the clearance is not there.
+    let bare = outcome_text(&trace, None);
+    assert!(
+        bare.starts_with(&format!(
+            "Outcome: reached the goal at t = {:.1} s; {} collision",
+            report.travel_time, report.collisions
+        )),
+        "{bare}"
+    );
+    assert!(
+        bare.contains("minimum clearance is in the run's report"),
+        "{bare}"
+    );
+    // The executed motion's sample times are in the data, for the smooth playback.
+    assert!(html.contains("\"xt\":["));
+}
+
+#[test]
+fn a_run_that_does_not_arrive_says_so_at_the_end() {
+    let (_, mut trace) = default_run(Safety::Timed);
+    trace.end = [50.0, 50.0];
+    let text = outcome_text(&trace, None);
+    assert!(
+        text.starts_with("Outcome: did not reach the goal (stopped at t = "),
+        "{text}"
+    );
+    assert!(text.contains("at (50.00, 50.00))"), "{text}");
 }
 
 #[test]
@@ -96,7 +199,7 @@ fn strip_and_replay_hold_the_run() {
     let strip = strip_svg("default", &trace).unwrap();
     let doc = roxmltree::Document::parse(&strip).expect("well-formed XML");
     assert_eq!(count(&doc, "state"), 4);
-    let html = replay_html("default", &trace).unwrap();
+    let html = replay_html("default", &trace, None).unwrap();
     assert!(html.starts_with("<!doctype html>"));
     for needle in [
         "id=\"play\"",
@@ -104,6 +207,7 @@ fn strip_and_replay_hold_the_run() {
         "id=\"speed\"",
         "id=\"robot\"",
         "id=\"regions\"",
+        "id=\"outcome\"",
         "setInterval",
     ] {
         assert!(html.contains(needle), "{needle}");
@@ -117,7 +221,7 @@ fn strip_and_replay_hold_the_run() {
         html.contains("\"s\":[["),
         "regions planned against are in the data"
     );
-    let snapshot = replay_html("default", &default_trace(Safety::Snapshot)).unwrap();
+    let snapshot = replay_html("default", &default_trace(Safety::Snapshot), None).unwrap();
     assert!(
         !snapshot.contains("\"s\":[["),
         "the paper's snapshot plans against the poses"
@@ -155,7 +259,7 @@ fn a_broken_or_foreign_trace_is_a_clear_error() {
         Err(TraceError::OtherScenario(_))
     ));
     trace.rounds[3].poses.pop();
-    let e = replay_html("x", &trace).unwrap_err();
+    let e = replay_html("x", &trace, None).unwrap_err();
     assert_eq!(
         e.to_string(),
         "trace: rounds[3].poses has 7 entries, expected 8"
@@ -216,6 +320,6 @@ fn a_long_replay_stays_small() {
         end: [95.0, 50.0],
         end_time: 500.0,
     };
-    let html = replay_html("long", &trace).unwrap();
+    let html = replay_html("long", &trace, None).unwrap();
     assert!(html.len() < 5_000_000, "{} bytes", html.len());
 }
