@@ -2,6 +2,7 @@
 
 pub mod browser;
 pub mod crowds;
+pub mod docs;
 pub mod fresh;
 pub mod fuzz;
 pub mod paper;

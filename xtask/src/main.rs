@@ -12,6 +12,12 @@
 //!   `--check` fails when those are stale (fit times are measured, so never checked).
 //!   `cargo test` checks the kinematic baselines and the picture only (AR and RBF are slow in a
 //!   debug build).
+//! - `cargo xtask docs [--check]`: run every `ppide` command of README.md and docs/*.md (in
+//!   a scratch folder each, with the release binary) and write the outputs they show under
+//!   `<!-- output: COMMAND -->`; `--check` writes nothing and fails when a command fails or a
+//!   shown output is stale (CI runs it; `cargo test` runs the same check with the debug
+//!   binary, leaving the dynamic runs to it: tests/docs.rs). Regenerate after changing what
+//!   ppide prints.
 //! - `cargo xtask browser-test`: open the default replay in headless Chromium and check from
 //!   the page that it plays (CI installs Chromium first).
 //! - `cargo xtask proptest [--cases N]`: the property tests of reach, the planners and the timed
@@ -38,6 +44,12 @@ enum Task {
     Tables(Mode),
     /// Regenerate docs/pedestrians.md and its pictures (a few minutes, for the BP rows).
     Pedestrians(Mode),
+    /// Run every ppide command of README.md and docs/*.md and write the outputs they show.
+    Docs {
+        /// Write nothing; fail when a command fails or a shown output is stale.
+        #[arg(long)]
+        check: bool,
+    },
     /// Open the default replay in headless Chromium and check from the page that it plays.
     BrowserTest,
     /// The property tests of reach, the planners and the timed safety mode with many cases, in
@@ -90,6 +102,7 @@ fn main() -> ExitCode {
     match Task::parse() {
         Task::Tables(mode) => tables(mode.flags()),
         Task::Pedestrians(mode) => pedestrians(mode.flags()),
+        Task::Docs { check } => docs(check),
         Task::BrowserTest => match xtask::browser::run() {
             Ok(msg) => {
                 eprintln!("xtask: browser test passed: {msg}");
@@ -103,6 +116,66 @@ fn main() -> ExitCode {
         Task::Proptest { cases } => proptest(cases),
         Task::StaticStats { sims, seed } => static_stats(sims, seed),
         Task::Fuzz { seconds, target } => fuzz(seconds, target.as_deref()),
+    }
+}
+
+fn docs(check: bool) -> ExitCode {
+    use xtask::docs::{Runner, documents, process};
+    let root = xtask::workspace_root();
+    let built = Command::new(env!("CARGO"))
+        .args(["build", "--release", "--quiet", "-p", "ppide-cli"])
+        .current_dir(&root)
+        .status();
+    if !built.is_ok_and(|s| s.success()) {
+        eprintln!("xtask: cannot build the ppide binary");
+        return ExitCode::FAILURE;
+    }
+    let runner = Runner {
+        bin_dir: root.join("target/release"),
+        root: root.clone(),
+        light: false,
+    };
+    let mut bad = false;
+    for doc in documents(&root) {
+        let name = doc
+            .strip_prefix(&root)
+            .unwrap_or(&doc)
+            .display()
+            .to_string();
+        let text = std::fs::read_to_string(&doc).unwrap_or_default();
+        let scratch = root.join("target/docs").join(name.replace('/', "-"));
+        let report = match process(&text, &runner, &scratch) {
+            Ok(r) => r,
+            Err(e) => {
+                eprintln!("xtask: {name}: {e}");
+                return ExitCode::FAILURE;
+            }
+        };
+        for (command, printed) in &report.failed {
+            eprintln!("xtask: {name}: `{command}` failed:\n{printed}");
+            bad = true;
+        }
+        if check {
+            for (command, _, _) in &report.stale {
+                eprintln!("xtask: {name}: the output of `{command}` is stale");
+                bad = true;
+            }
+        } else if report.regenerated != text {
+            if let Err(e) = std::fs::write(&doc, &report.regenerated) {
+                eprintln!("xtask: {name}: {e}");
+                return ExitCode::FAILURE;
+            }
+            eprintln!("wrote {name}");
+        }
+        eprintln!("xtask: {name}: {} commands run", report.ran);
+    }
+    if bad {
+        eprintln!(
+            "xtask: run `cargo xtask docs` to regenerate the outputs, and fix failing commands"
+        );
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
     }
 }
 

@@ -19,13 +19,19 @@
 //! // The options as `ppide plan` takes them, and the JSON lines it would print.
 //! let args: PlanArgs = ppide_cli::parse_options(&["-", "--planner", "paper,visgraph"]).unwrap();
 //! let lines = plan_lines(DEFAULT_SCENARIO, &args).unwrap();
-//! assert_eq!(lines[1].json["planner"], "visgraph");
-//! assert!(lines[1].json["length"].as_f64() <= lines[0].json["length"].as_f64());
+//! let json = |k: usize| serde_json::from_str::<serde_json::Value>(&lines[k].line).unwrap();
+//! assert_eq!(json(1)["planner"], "visgraph");
+//! assert!(json(1)["length"].as_f64() <= json(0)["length"].as_f64());
 //!
 //! let bad = ppide_cli::parse_options::<PlanArgs>(&["-", "--planner", "visgrap"]).err().unwrap();
 //! assert_eq!(bad.code, 2);
 //! assert!(bad.message.starts_with("invalid value 'visgrap' for '--planner <PLANNER>'"));
 //! ```
+
+/// README.md's Rust code, compiled and run as a doctest (`cargo test -p ppide-cli --doc`).
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;
 
 /// `println!` that fails with a [`Failure`] instead of panicking when stdout is closed (a pipe
 /// into `head`) or full: use it in functions returning `Result<_, Failure>`.
