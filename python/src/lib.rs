@@ -3,7 +3,7 @@
 //! line (`ppide_cli`), so that `ppide.plan`, `ppide.simulate` and `ppide.evaluate` return the
 //! JSON lines `ppide plan`, `ppide simulate` and `ppide evaluate` print, and fail with the
 //! message they print: [`NoPathError`] where the command exits 1, `ValueError` where it exits
-//! 2. [`shortest_path`] is the exact optimum among obstacles given as arrays, validated as a
+//! 2. `shortest_path` is the exact optimum among obstacles given as arrays, validated as a
 //! scenario file is.
 //!
 //! Options are passed as the command line's (`["--planner", "astar"]`) and parsed by the same

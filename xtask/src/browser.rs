@@ -114,7 +114,8 @@ fn check_early(dom: &str, trace: &Trace) -> Result<String, String> {
     let want = robot_at(trace, time).ok_or("the trace ends before the page's clock")?;
     let off = (drawn.first().unwrap_or(&f64::NAN) - want[0])
         .hypot(drawn.get(1).unwrap_or(&f64::NAN) - want[1]);
-    if !(off <= ROBOT_TOLERANCE) {
+    // NaN (no position drawn) fails too.
+    if off.is_nan() || off > ROBOT_TOLERANCE {
         return Err(format!(
             "at t = {time} s the robot is drawn at {robot}, its executed motion is at ({:.2}, {:.2})",
             want[0], want[1]
