@@ -314,7 +314,7 @@ fn plan_picture(
         let y = ly + 22.0 * paths.len() as f64;
         let _ = write!(
             out,
-            r##"<g class="legend"><circle cx="{:.2}" cy="{y:.2}" r="7" fill="#000" fill-opacity="0.12" stroke="#000"/><rect x="{:.2}" y="{:.2}" width="12" height="10" fill="#9a9a9a" fill-opacity="0.18" stroke="#888" stroke-dasharray="3 2"/><text x="{:.2}" y="{:.2}" font-size="13">robot: a disc of radius {} m, at the start and the goal; faint: the obstacles grown by it, where its centre may not go</text></g>"##,
+            r##"<g class="legend"><circle cx="{:.2}" cy="{y:.2}" r="7" fill="#000" fill-opacity="0.12" stroke="#000"/><rect x="{:.2}" y="{:.2}" width="12" height="10" fill="#9a9a9a" fill-opacity="0.18" stroke="#888" stroke-dasharray="3 2"/><text x="{:.2}" y="{:.2}" font-size="13">robot: a disc of radius {} m, at start and goal; faint: the obstacles grown by it</text></g>"##,
             f.left + 7.0,
             f.left + 18.0,
             y - 5.0,
