@@ -4,6 +4,7 @@ pub mod browser;
 pub mod coverage;
 pub mod crowdnav;
 pub mod crowds;
+pub mod docs;
 pub mod fresh;
 pub mod fuzz;
 pub mod paper;

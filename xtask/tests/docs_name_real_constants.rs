@@ -60,16 +60,21 @@ fn sources(dir: &Path, out: &mut String) {
     }
 }
 
+/// Names the docs cite that other tools define: maturin sets PYO3_BUILD_EXTENSION_MODULE
+/// when it builds the wheel (docs/python.md).
+const EXTERNAL: [&str; 1] = ["PYO3_BUILD_EXTENSION_MODULE"];
+
 fn defined(code: &str, name: &str) -> bool {
-    [
-        format!("const {name}:"),
-        format!("static {name}:"),
-        format!("\"{name}\""),
-        format!("{name} ="),
-        format!("{name}="),
-    ]
-    .iter()
-    .any(|pattern| code.contains(pattern.as_str()))
+    EXTERNAL.contains(&name)
+        || [
+            format!("const {name}:"),
+            format!("static {name}:"),
+            format!("\"{name}\""),
+            format!("{name} ="),
+            format!("{name}="),
+        ]
+        .iter()
+        .any(|pattern| code.contains(pattern.as_str()))
 }
 
 #[test]
