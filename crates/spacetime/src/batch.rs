@@ -90,6 +90,18 @@ pub struct Comparison {
 
 /// Compares a planner's runs with the reference's, scene by scene (by seed).
 pub fn compare(runs: &[BatchRun], references: &[SeededReference]) -> Comparison {
+    compare_with(runs, |seed| {
+        references
+            .iter()
+            .find(|x| x.seed == seed)
+            .map(SeededReference::yardstick)
+    })
+}
+
+/// Compares a planner's runs with the reference's verdict on each scene, looked up by seed
+/// (`None`: no reference run for that scene): how records that carry the yardstick are
+/// compared without the reference's runs.
+pub fn compare_with(runs: &[BatchRun], yardstick: impl Fn(u64) -> Option<Yardstick>) -> Comparison {
     let mut ratios = Vec::new();
     let mut c = Comparison {
         runs: 0,
@@ -102,11 +114,10 @@ pub fn compare(runs: &[BatchRun], references: &[SeededReference]) -> Comparison 
         colliding_avoidable_runs: 0,
     };
     for r in runs {
-        let Some(reference) = references.iter().find(|x| x.seed == r.seed) else {
+        let Some(y) = yardstick(r.seed) else {
             continue;
         };
         c.runs += 1;
-        let y = reference.yardstick();
         if !y.avoidable {
             c.collisions_other += r.report.collisions;
             continue;

@@ -58,7 +58,7 @@ mod shorten;
 mod sipp;
 mod trajectory;
 
-pub use batch::{Comparison, SeededReference, Yardstick, compare, reference_batch};
+pub use batch::{Comparison, SeededReference, Yardstick, compare, compare_with, reference_batch};
 pub use controller::{Reference, ReferenceRun, reference_run, reference_run_with};
 pub use field::{BLOCK, MAX_STEPS, QUANTUM};
 pub use lattice::Moves;
