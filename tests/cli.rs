@@ -434,10 +434,13 @@ fn bench_summarises_and_prints_jsonl() {
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    assert_eq!(lines.len(), 3);
-    assert_eq!(lines[0]["seed"], 1);
-    assert_eq!(lines[2]["seed"], 3);
-    assert_eq!(lines[0]["predictor"], "oracle");
+    // The records' header (the setup), then one line per run.
+    assert_eq!(lines.len(), 4);
+    assert_eq!(lines[0]["records"], 1);
+    assert_eq!(lines[0]["setup"]["predictor"], "oracle");
+    assert_eq!(lines[1]["seed"], 1);
+    assert_eq!(lines[3]["seed"], 3);
+    assert_eq!(lines[1]["predictor"], "oracle");
     let o = ppide(
         &[
             "bench",

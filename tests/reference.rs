@@ -107,7 +107,8 @@ fn bench_reference_adds_the_yardstick_to_every_line_and_the_summary() {
     args.extend(["--planner", "ppide,spacetime", "--jsonl"]);
     let o = ppide(&args, None);
     assert!(o.status.success(), "{}", stderr(&o));
-    let lines: Vec<serde_json::Value> = stdout(&o).lines().map(json).collect();
+    // After the records' header, one line per run.
+    let lines: Vec<serde_json::Value> = stdout(&o).lines().skip(1).map(json).collect();
     assert_eq!(lines.len(), 4);
     for l in &lines {
         assert_eq!(l["avoidable"], true, "{l}");

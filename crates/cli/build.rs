@@ -29,7 +29,11 @@ fn main() {
     };
     println!("cargo:rustc-env=PPIDE_COMMIT={name}");
     // Rerun when the commit moves (HEAD, the branch, packed refs, the index) or the code does.
-    let mut watched = vec!["HEAD".to_string(), "index".to_string(), "packed-refs".to_string()];
+    let mut watched = vec![
+        "HEAD".to_string(),
+        "index".to_string(),
+        "packed-refs".to_string(),
+    ];
     watched.extend(git(&["symbolic-ref", "-q", "HEAD"]));
     for w in watched {
         if let Some(p) = git(&["rev-parse", "--path-format=absolute", "--git-path", &w]) {

@@ -1,13 +1,18 @@
 //! Navigation among the recorded crowds: robot crossings through the ETH/UCY pedestrians at
 //! pedestrian-like settings (1.2 m/s, radius 0.3 m, rounds of 0.4 s, the data's rate), with
-//! the people not reacting to the robot ("invisible robot"), for docs/pedestrians.md.
+//! the people not reacting to the robot ("invisible robot"), for docs/pedestrians.md. Every
+//! crossing's run is kept as a record (data/records/crossings/), and the table is built from
+//! the records.
 
+use crate::records::RecordSet;
 use ppide_pedestrians::{BENCHMARKS, ImportOptions, import, parse};
 use ppide_planner::{RunReport, SimConfig, run};
 use ppide_predict::PredictorKind;
+use ppide_records::{FORMAT, Header, Keys, Record, Records, Shard};
 use ppide_scene::DynamicProblem;
 use ppide_spacetime::reference_run;
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
 /// Seconds of recording per crossing (its time limit).
@@ -18,6 +23,8 @@ pub const CROSSINGS: usize = 8;
 pub const REPLAY: (&str, usize) = ("ZARA1", 1);
 /// Where that replay is written.
 pub const REPLAY_PATH: &str = "docs/images/pedestrians-crossing.html";
+/// Where the crossings' records are kept, relative to the workspace root.
+pub const CROSSINGS_RECORDS: &str = "data/records/crossings";
 
 /// The predictors the crossings are run with (and the oracle).
 const FORECASTS: [Option<PredictorKind>; 4] = [
@@ -27,10 +34,49 @@ const FORECASTS: [Option<PredictorKind>; 4] = [
     Some(PredictorKind::Bp),
 ];
 
-/// The crossings of one benchmark (its first recording), as dynamic problems.
-fn crossings(files: &[&str]) -> Vec<(usize, DynamicProblem)> {
+/// One batch of crossings: a benchmark's, with one planner and predictor (the header's
+/// setup of its records; kind `crossings`, key `crossing`, the window's index).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CrossingSetup {
+    /// The benchmark's name.
+    pub benchmark: String,
+    /// The recording (in data/eth-ucy) the crossings are cut from.
+    pub file: String,
+    /// Windows tried.
+    pub crossings: usize,
+    /// Seconds per window.
+    pub seconds: f64,
+    /// `ppide` (timed, default margin) or `spacetime` (the reference, margin 0).
+    pub planner: String,
+    /// The predictor (`oracle` for the true future).
+    pub predictor: String,
+}
+
+/// Every batch of the crossings table, in its order.
+pub fn setups() -> Vec<CrossingSetup> {
+    let mut out = Vec::new();
+    for &(name, files) in &BENCHMARKS {
+        let setup = |planner: &str, predictor: &str| CrossingSetup {
+            benchmark: name.to_string(),
+            file: files[0].to_string(),
+            crossings: CROSSINGS,
+            seconds: CROSSING_SECONDS,
+            planner: planner.to_string(),
+            predictor: predictor.to_string(),
+        };
+        out.push(setup("spacetime", "oracle"));
+        for kind in FORECASTS {
+            out.push(setup("ppide", crate::table3::forecast(kind).name()));
+        }
+    }
+    out
+}
+
+/// The crossings of one recording, as dynamic problems.
+fn crossings(file: &str) -> Vec<(usize, DynamicProblem)> {
     let dir = crate::workspace_root().join(crate::pedestrians::DATA_DIR);
-    let Ok(bytes) = std::fs::read(dir.join(files[0])) else {
+    let Ok(bytes) = std::fs::read(dir.join(file)) else {
         return Vec::new();
     };
     let Ok(rec) = parse(&bytes) else {
@@ -52,6 +98,88 @@ fn crossings(files: &[&str]) -> Vec<(usize, DynamicProblem)> {
         .collect()
 }
 
+/// The loop of a batch (`None` for the reference).
+fn config(setup: &CrossingSetup) -> Option<SimConfig> {
+    let kind = FORECASTS
+        .into_iter()
+        .find(|k| crate::table3::forecast(*k).name() == setup.predictor)?;
+    (setup.planner == "ppide").then(|| SimConfig::ppide(crate::table3::forecast(kind)))
+}
+
+/// One crossing's run.
+fn run_one(problem: &DynamicProblem, setup: &CrossingSetup) -> RunReport {
+    match config(setup) {
+        Some(cfg) => run(problem, &cfg, false).0,
+        None => reference_run(problem, 0.0).report,
+    }
+}
+
+/// A run's record line: the report and its crossing's index.
+fn record(k: usize, report: &RunReport) -> Result<Record, String> {
+    let mut v = serde_json::to_value(report).map_err(|e| e.to_string())?;
+    v["crossing"] = serde_json::json!(k);
+    let serde_json::Value::Object(fields) = v else {
+        return Err("a run report is a JSON object".to_string());
+    };
+    Record::from_fields(fields, "crossing")
+}
+
+/// Runs every batch of crossings; `commit` names the build.
+pub fn run_records(commit: &str, progress: &dyn Fn(&str)) -> Result<Vec<Records>, String> {
+    let mut out = Vec::new();
+    for setup in setups() {
+        let clock = std::time::Instant::now();
+        let problems = crossings(&setup.file);
+        let reports: Vec<(usize, RunReport)> = problems
+            .par_iter()
+            .map(|(k, p)| (*k, run_one(p, &setup)))
+            .collect();
+        let header = Header {
+            records: FORMAT,
+            kind: "crossings".to_string(),
+            key: "crossing".to_string(),
+            setup: serde_json::to_value(&setup).map_err(|e| e.to_string())?,
+            planners: vec![setup.planner.clone()],
+            commit: commit.to_string(),
+            shard: Shard::WHOLE,
+            keys: Keys::from_sorted(reports.iter().map(|(k, _)| *k as u64).collect()),
+        };
+        let runs = reports
+            .iter()
+            .map(|(k, r)| record(*k, r))
+            .collect::<Result<_, _>>()?;
+        out.push(Records { header, runs });
+        progress(&format!(
+            "crowds {} {} {}: {:.1} s",
+            setup.benchmark,
+            setup.planner,
+            setup.predictor,
+            clock.elapsed().as_secs_f64()
+        ));
+    }
+    Ok(out)
+}
+
+/// Reruns one crossing of a batch; an error says what differs from its record.
+pub fn rerun(batch: &Records, run: &Record) -> Result<(), String> {
+    let setup: CrossingSetup =
+        serde_json::from_value(batch.header.setup.clone()).map_err(|e| format!("setup: {e}"))?;
+    let (k, problem) = crossings(&setup.file)
+        .into_iter()
+        .find(|(k, _)| *k as u64 == run.key)
+        .ok_or_else(|| format!("{}: no crossing {}", setup.file, run.key))?;
+    let again = record(k, &run_one(&problem, &setup))?;
+    let diff = crate::verify::differences(&again.fields, &run.fields);
+    if diff.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "does not reproduce its record: {}",
+            diff.join("; ")
+        ))
+    }
+}
+
 /// One row: a benchmark and predictor over its crossings.
 struct Row {
     runs: usize,
@@ -62,25 +190,7 @@ struct Row {
 }
 
 impl Row {
-    /// The crossings of `problems` with `cfg`, summed up.
-    fn run(problems: &[(usize, DynamicProblem)], cfg: &SimConfig) -> Row {
-        let reports: Vec<_> = problems
-            .par_iter()
-            .map(|(_, p)| run(p, cfg, false).0)
-            .collect();
-        Row::of(&reports)
-    }
-
-    /// The space-time reference's crossings (docs/reference.md), summed up.
-    fn reference(problems: &[(usize, DynamicProblem)]) -> Row {
-        let reports: Vec<_> = problems
-            .par_iter()
-            .map(|(_, p)| reference_run(p, 0.0).report)
-            .collect();
-        Row::of(&reports)
-    }
-
-    fn of(reports: &[RunReport]) -> Row {
+    fn of(reports: &[&RunReport]) -> Row {
         let mut row = Row {
             runs: reports.len(),
             success: 0,
@@ -111,8 +221,22 @@ impl Row {
     }
 }
 
-/// The crossings section of docs/pedestrians.md, and the replay of [`REPLAY`].
-pub fn markdown(progress: &dyn Fn(&str)) -> (String, Option<String>) {
+/// The batch of crossings with this setup.
+fn get<'a>(set: &'a RecordSet, setup: &CrossingSetup) -> Result<&'a Records, String> {
+    let wanted = serde_json::to_value(setup).unwrap_or_default();
+    set.batches
+        .iter()
+        .find(|b| b.header.kind == "crossings" && b.header.setup == wanted)
+        .ok_or_else(|| {
+            format!(
+                "{CROSSINGS_RECORDS}: no records of {} {} {}: run `cargo xtask pedestrians`",
+                setup.benchmark, setup.planner, setup.predictor
+            )
+        })
+}
+
+/// The crossings section of docs/pedestrians.md, from the records of every batch.
+pub fn markdown(set: &RecordSet) -> Result<String, String> {
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -126,37 +250,17 @@ pub fn markdown(progress: &dyn Fn(&str)) -> (String, Option<String>) {
          CrowdNav's \"invisible robot\" setting. Success: the goal reached within the {CROSSING_SECONDS} s with no \
          collision. The spacetime rows are the space-time reference (docs/reference.md, margin 0): it knows \
          the recorded future, so its time to goal is what the best collision-free crossing takes, and where \
-         it fails no crossing was possible on its lattice.\n"
+         it fails no crossing was possible on its lattice. Built from the records in {CROSSINGS_RECORDS}/ \
+         (one JSON line per crossing), which `cargo xtask tables --verify N` reruns.\n"
     );
     out.push_str("| benchmark | planner | predictor | crossings | success | with a collision | mean time to goal / s | min clearance / m |\n|---|---|---|---|---|---|---|---|\n");
-    let mut replay = None;
-    for &(name, files) in &BENCHMARKS {
-        let problems = crossings(files);
-        let clock = std::time::Instant::now();
-        let reference = Row::reference(&problems);
-        let _ = writeln!(out, "{}", reference.markdown(name, "spacetime", "oracle"));
-        progress(&format!(
-            "crowds {name} spacetime reference: {:.1} s",
-            clock.elapsed().as_secs_f64()
-        ));
-        for kind in FORECASTS {
-            let clock = std::time::Instant::now();
-            let forecast = crate::table3::forecast(kind);
-            let cfg = SimConfig::ppide(forecast);
-            let _ = writeln!(
-                out,
-                "{}",
-                Row::run(&problems, &cfg).markdown(name, "ppide", forecast.name())
-            );
-            progress(&format!(
-                "crowds {name} {}: {:.1} s",
-                forecast.name(),
-                clock.elapsed().as_secs_f64()
-            ));
-            if name == REPLAY.0 && kind == Some(PredictorKind::Ar) {
-                replay = crossing_replay(name, &problems, &cfg);
-            }
-        }
+    for setup in setups() {
+        let reports: Vec<&RunReport> = get(set, &setup)?.runs.iter().map(|r| &r.report).collect();
+        let _ = writeln!(
+            out,
+            "{}",
+            Row::of(&reports).markdown(&setup.benchmark, &setup.planner, &setup.predictor)
+        );
     }
     let _ = writeln!(
         out,
@@ -164,21 +268,20 @@ pub fn markdown(progress: &dyn Fn(&str)) -> (String, Option<String>) {
          (download and open it in a browser).",
         REPLAY.0, REPLAY.1, REPLAY_PATH
     );
-    (out, replay)
+    Ok(out)
 }
 
-/// The replay of crossing `REPLAY.1` of benchmark `name`, if it has one.
-fn crossing_replay(
-    name: &str,
-    problems: &[(usize, DynamicProblem)],
-    cfg: &SimConfig,
-) -> Option<String> {
+/// The replay of crossing `REPLAY.1` of benchmark `REPLAY.0` with AR prediction.
+pub fn replay() -> Option<String> {
+    let (_, files) = BENCHMARKS.iter().find(|(n, _)| *n == REPLAY.0)?;
+    let problems = crossings(files[0]);
     let (_, p) = problems.iter().find(|(k, _)| *k == REPLAY.1)?;
-    let (_, Some(trace)) = run(p, cfg, true) else {
+    let cfg = SimConfig::ppide(crate::table3::forecast(Some(PredictorKind::Ar)));
+    let (_, Some(trace)) = run(p, &cfg, true) else {
         return None;
     };
     ppide_viz::replay_html(
-        &format!("{name}, crossing {} (recorded pedestrians)", REPLAY.1),
+        &format!("{}, crossing {} (recorded pedestrians)", REPLAY.0, REPLAY.1),
         &trace,
     )
     .ok()

@@ -1,10 +1,20 @@
 //! Repository chores, run as `cargo xtask <task>` (an alias in .cargo/config.toml); the
 //! arguments are parsed by clap (`cargo xtask --help`, `cargo xtask <task> --help`).
 //!
-//! - `cargo xtask tables [--quick | --check]`: regenerate docs/tables.md (the paper's tables
-//!   with our figures beside them; over an hour on 2 cores, for the BP rows of Table 3); `--quick`
-//!   regenerates only the fast sections and keeps the full Table 3; `--check` fails when the
-//!   fast sections are stale.
+//! - `cargo xtask tables [--quick | --check | --verify N | --from DIR | --plan DIR]`: regenerate
+//!   docs/tables.md (the paper's tables with our figures beside them). The full section (Table 3,
+//!   the speed sweep, the margin table) is built from the records of its runs in
+//!   data/records/tables/: by default every batch's shards not made yet are made in
+//!   target/records/tables (about two hours on 2 cores, resumable) and then used as `--from`;
+//!   `--from DIR` builds from the shards in DIR (from a cluster) and replaces the committed
+//!   records; `--plan DIR` prints the shard commands, one a line (docs/cluster.md); `--quick`
+//!   rebuilds from the committed records without running; `--check` fails when a section is not
+//!   what the code and the records give (the full section byte for byte); `--verify N` checks,
+//!   then reruns N runs chosen from a printed seed and fails unless each reproduces its record
+//!   in every outcome field. `--sims N` caps the runs per batch (a preview).
+//! - `cargo xtask cluster-test`: a single-node Slurm (munge, slurmctld, slurmd on localhost, as
+//!   root) runs scripts/slurm/table3.sbatch as an array over a small batch's shards; the
+//!   merged records must equal a single run's; a removed shard is resumed; then it stops.
 //! - `cargo xtask pedestrians [--quick | --check]`: regenerate docs/pedestrians.md and
 //!   docs/images/pedestrians-scene.svg (our predictors on the ETH/UCY pedestrians beside the
 //!   published results; a few minutes, for the BP rows); `--quick` regenerates every predictor
@@ -38,12 +48,17 @@ use std::process::{Command, ExitCode};
 #[derive(Parser)]
 #[command(name = "cargo xtask", bin_name = "cargo xtask")]
 enum Task {
-    /// Regenerate docs/tables.md and its pictures (over an hour on 2 cores, for Table 3's BP rows).
-    Tables(Mode),
+    /// Regenerate docs/tables.md and its pictures; the full section from the records of its
+    /// runs (about two hours on 2 cores to make them all, for Table 3's BP rows).
+    Tables(TablesArgs),
     /// Regenerate docs/pedestrians.md and its pictures (a few minutes, for the BP rows).
     Pedestrians(Mode),
     /// Open the default replay in headless Chromium and check from the page that it plays.
     BrowserTest,
+    /// Start a single-node Slurm here (as root; Debian's slurm-wlm and munge), submit the
+    /// array script over a batch's shards, check the merged records equal a single run's,
+    /// resume a failed shard, and stop what it started.
+    ClusterTest,
     /// Random exploration of every property test with many cases, in release mode, from a
     /// fresh seed (printed).
     Proptest {
@@ -78,6 +93,44 @@ enum Task {
     },
 }
 
+/// What `cargo xtask tables` does: by default, make every batch's shards that are not made
+/// yet (in target/records/tables, resumable), then as `--from` that directory.
+#[derive(Args)]
+#[group(id = "what", multiple = false)]
+struct TablesArgs {
+    /// Rewrite docs/tables.md from the fast sections and the committed records (no runs).
+    #[arg(long)]
+    quick: bool,
+    /// Write nothing; fail when a section or picture is not what the code and the committed
+    /// records give (the full section byte for byte).
+    #[arg(long)]
+    check: bool,
+    /// As --check, then rerun N runs chosen at random among the committed records (the seed
+    /// printed) and fail unless each reproduces its record in every outcome field.
+    #[arg(long, value_name = "N")]
+    verify: Option<usize>,
+    /// The seed that chooses --verify's runs (default: a fresh one, printed).
+    #[arg(long, requires = "verify")]
+    seed: Option<u64>,
+    /// Build the full section from the shards in DIR (`ppide bench --out` files of every batch
+    /// the tables need, e.g. from a cluster), replacing the committed records with them.
+    #[arg(long, value_name = "DIR")]
+    from: Option<std::path::PathBuf>,
+    /// Print the `ppide bench` command of every shard the full section needs, one a line, each
+    /// writing its records into DIR (for GNU parallel, Slurm, any scheduler: docs/cluster.md).
+    #[arg(long, value_name = "DIR")]
+    plan: Option<std::path::PathBuf>,
+    /// Shards per batch (--plan and the default run; at most one per run).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u64).range(1..=10_000))]
+    shards: u64,
+    /// At most this many runs per batch (a preview of the full tables, or a test).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    sims: Option<u64>,
+    /// The binary --plan's commands call.
+    #[arg(long, default_value = "ppide", requires = "plan")]
+    bin: String,
+}
+
 /// How much of a generated document to redo.
 #[derive(Args)]
 #[group(multiple = false)]
@@ -99,7 +152,13 @@ impl Mode {
 
 fn main() -> ExitCode {
     match Task::parse() {
-        Task::Tables(mode) => tables(mode.flags()),
+        Task::Tables(args) => match tables(&args) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("xtask: {e}");
+                ExitCode::FAILURE
+            }
+        },
         Task::Pedestrians(mode) => pedestrians(mode.flags()),
         Task::BrowserTest => match xtask::browser::run() {
             Ok(msg) => {
@@ -111,6 +170,20 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
+        Task::ClusterTest => {
+            match xtask::cluster::cluster_test(&xtask::workspace_root(), &|m| {
+                eprintln!("xtask: {m}")
+            }) {
+                Ok(()) => {
+                    eprintln!("xtask: cluster test passed");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("xtask: cluster test FAILED: {e}");
+                    ExitCode::FAILURE
+                }
+            }
+        }
         Task::Proptest {
             cases,
             run_cases,
@@ -137,11 +210,7 @@ const RUN_PROPERTIES: [(&str, &str); 2] = [
 ];
 
 fn proptest(cases: u32, run_cases: u32, seed: Option<u64>) -> ExitCode {
-    let seed = seed.unwrap_or_else(|| {
-        std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(1, |d| d.as_nanos() as u64)
-    });
+    let seed = seed.unwrap_or_else(fresh_seed);
     eprintln!("xtask: property tests from seed {seed} (repeat with --seed {seed})");
     let mut failed = false;
     let runs = STATIC_PROPERTIES
@@ -274,48 +343,152 @@ fn static_stats(sims: u64, seed: u64) -> ExitCode {
     ExitCode::SUCCESS
 }
 
-fn tables((check, quick): (bool, bool)) -> ExitCode {
-    let root = xtask::workspace_root();
-    let path = root.join(xtask::TABLES_PATH);
-    let current = std::fs::read_to_string(&path).unwrap_or_default();
-    let mut files = xtask::quick_files();
-    let fresh = if quick {
-        xtask::tables_markdown_keeping_full(&current)
-    } else {
-        let clock = std::time::Instant::now();
-        let (full, full_files) = xtask::table3::full_markdown(&|msg| eprintln!("xtask: {msg}"));
-        eprintln!(
-            "xtask: full tables took {:.0} s",
-            clock.elapsed().as_secs_f64()
-        );
-        files.extend(full_files);
-        xtask::assemble(&xtask::quick_markdown(), &full)
+fn tables(args: &TablesArgs) -> Result<(), String> {
+    use xtask::records::{
+        RecordSet, SHARDS_DIR, TABLES_RECORDS, plan, release_binary, run_missing,
     };
-    if check {
-        let mut stale: Vec<String> = files
-            .iter()
-            .filter(|(f, text)| {
-                !std::fs::read_to_string(root.join(f)).is_ok_and(|committed| {
-                    xtask::fresh::same_at_printed_precision(&committed, text)
-                })
-            })
-            .map(|(f, _)| f.clone())
-            .collect();
-        if !xtask::fresh::same_at_printed_precision(&current, &fresh) {
-            stale.insert(0, xtask::TABLES_PATH.to_string());
+    let root = xtask::workspace_root();
+    let scale = args
+        .sims
+        .map_or(xtask::table3::FULL, xtask::table3::Scale::at_most);
+    let progress = |msg: &str| eprintln!("xtask: {msg}");
+    if let Some(dir) = &args.plan {
+        for job in plan(&xtask::table3::batches(scale), args.shards, dir) {
+            let words: Vec<String> = std::iter::once(args.bin.clone())
+                .chain(job.args)
+                .map(|w| xtask::records::shell_word(&w))
+                .collect();
+            println!("{}", words.join(" "));
         }
-        if !stale.is_empty() {
-            eprintln!(
-                "stale: {}: run `cargo xtask tables --quick` (or `cargo xtask tables`) and commit",
-                stale.join(", ")
-            );
-            return ExitCode::FAILURE;
-        }
-        eprintln!("{} and its pictures are up to date", xtask::TABLES_PATH);
-        return ExitCode::SUCCESS;
+        return Ok(());
     }
-    files.push((xtask::TABLES_PATH.to_string(), fresh));
-    write_files(&root, &files)
+    if args.check || args.verify.is_some() {
+        let (set, scale) = xtask::committed_records(&root)?;
+        check_tables(&root, &set, scale)?;
+        if let Some(n) = args.verify {
+            let crossings = check_crossings(&root)?;
+            let mut set = set;
+            set.batches.extend(crossings.batches);
+            let seed = args.seed.unwrap_or_else(fresh_seed);
+            eprintln!(
+                "xtask: verifying {n} runs of {TABLES_RECORDS}/ and {}/ chosen from seed {seed} (repeat with --seed {seed})",
+                xtask::crowds::CROSSINGS_RECORDS
+            );
+            let bin = release_binary(&root)?;
+            let chosen = xtask::verify::choose(&set, n, seed);
+            let failures = xtask::verify::verify(&bin, &set, &chosen, &progress);
+            if !failures.is_empty() {
+                return Err(format!(
+                    "{} of {} runs differ from their records (seed {seed}):\n{}",
+                    failures.len(),
+                    chosen.len(),
+                    failures.join("\n")
+                ));
+            }
+            eprintln!(
+                "xtask: {} runs reproduced their records in every outcome field",
+                chosen.len()
+            );
+        }
+        return Ok(());
+    }
+    let set = if args.quick {
+        xtask::committed_records(&root)?
+    } else {
+        let dir = match &args.from {
+            Some(dir) => dir.clone(),
+            None => {
+                let dir = root.join(SHARDS_DIR);
+                let bin = release_binary(&root)?;
+                let clock = std::time::Instant::now();
+                run_missing(
+                    &bin,
+                    &plan(&xtask::table3::batches(scale), args.shards, &dir),
+                    &progress,
+                )?;
+                progress(&format!(
+                    "the shards took {:.0} s",
+                    clock.elapsed().as_secs_f64()
+                ));
+                dir
+            }
+        };
+        let (set, extra) = RecordSet::load(&dir)?.select(&xtask::table3::batches(scale))?;
+        if !extra.is_empty() {
+            progress(&format!(
+                "{}: left out, of no table: {}",
+                dir.display(),
+                extra.join(", ")
+            ));
+        }
+        xtask::records::write_committed(&root, &set, scale)?;
+        (set, scale)
+    };
+    let (text, mut files) = xtask::tables_files(&set.0, set.1)?;
+    files.push((xtask::TABLES_PATH.to_string(), text));
+    match write_files(&root, &files) {
+        ExitCode::SUCCESS => Ok(()),
+        _ => Err("writing failed".to_string()),
+    }
+}
+
+/// The crossings' records, after checking that docs/pedestrians.md's crossings are what they
+/// give, byte for byte.
+fn check_crossings(root: &std::path::Path) -> Result<xtask::records::RecordSet, String> {
+    use xtask::pedestrians as ped;
+    let set = xtask::records::RecordSet::load(&root.join(xtask::crowds::CROSSINGS_RECORDS))?;
+    let current = std::fs::read_to_string(root.join(ped::PEDESTRIANS_PATH)).unwrap_or_default();
+    if ped::crossings_of(&current).trim() != xtask::crowds::markdown(&set)?.trim() {
+        return Err(format!(
+            "stale: {}: its crossings are not what {} give: run `cargo xtask pedestrians --quick`",
+            ped::PEDESTRIANS_PATH,
+            xtask::crowds::CROSSINGS_RECORDS
+        ));
+    }
+    Ok(set)
+}
+
+/// A seed from the clock, for random choices that print it.
+fn fresh_seed() -> u64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(1, |d| d.as_nanos() as u64)
+}
+
+/// Fails unless docs/tables.md and its pictures are what the code and the records give: the
+/// fast sections at their printed precision, the full section and its plots byte for byte.
+fn check_tables(
+    root: &std::path::Path,
+    set: &xtask::records::RecordSet,
+    scale: xtask::table3::Scale,
+) -> Result<(), String> {
+    let (text, files) = xtask::tables_files(set, scale)?;
+    let current = std::fs::read_to_string(root.join(xtask::TABLES_PATH)).unwrap_or_default();
+    let mut stale: Vec<String> = files
+        .iter()
+        .filter(|(f, text)| {
+            !std::fs::read_to_string(root.join(f))
+                .is_ok_and(|committed| xtask::fresh::same_at_printed_precision(&committed, text))
+        })
+        .map(|(f, _)| f.clone())
+        .collect();
+    if !xtask::fresh::same_at_printed_precision(&current, &text)
+        || xtask::full_section(&current) != xtask::full_section(&text)
+    {
+        stale.insert(0, xtask::TABLES_PATH.to_string());
+    }
+    if !stale.is_empty() {
+        return Err(format!(
+            "stale: {}: run `cargo xtask tables --quick` (or `cargo xtask tables`) and commit",
+            stale.join(", ")
+        ));
+    }
+    eprintln!(
+        "{} and its pictures are what the code and {} give",
+        xtask::TABLES_PATH,
+        xtask::records::TABLES_RECORDS
+    );
+    Ok(())
 }
 
 fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
@@ -330,23 +503,35 @@ fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
     };
     let current = std::fs::read_to_string(root.join(ped::PEDESTRIANS_PATH)).unwrap_or_default();
     let files = if quick {
-        ped::files_keeping(&data, &current, true)
+        match ped::files_keeping(&data, &current, true) {
+            Ok(files) => files,
+            Err(e) => {
+                eprintln!("xtask: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
     } else {
         let progress = |msg: &str| eprintln!("xtask: {msg}");
         let (fast, mut rows) = ped::fast_markdown(&data, &progress);
         let (medium, medium_rows) = ped::medium_markdown(&data, &progress);
         rows.extend(medium_rows);
         let slow_rows = ped::run(&ped::slow_methods(), &data, &progress);
-        let (crowds, replay) = xtask::crowds::markdown(&progress);
-        let slow = format!("{}\n{crowds}", ped::slow_markdown(&rows, &slow_rows));
+        let slow = ped::slow_markdown(&rows, &slow_rows);
+        let crossings = match crossings(&root, &progress) {
+            Ok(text) => text,
+            Err(e) => {
+                eprintln!("xtask: {e}");
+                return ExitCode::FAILURE;
+            }
+        };
         let mut files = vec![
             (
                 ped::PEDESTRIANS_PATH.to_string(),
-                ped::assemble(&fast, &medium, &slow),
+                ped::assemble(&fast, &medium, &slow, &crossings),
             ),
             (ped::PICTURE_PATH.to_string(), ped::picture(&data)),
         ];
-        files.extend(replay.map(|r| (xtask::crowds::REPLAY_PATH.to_string(), r)));
+        files.extend(xtask::crowds::replay().map(|r| (xtask::crowds::REPLAY_PATH.to_string(), r)));
         files
     };
     if check {
@@ -369,6 +554,16 @@ fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
         return ExitCode::SUCCESS;
     }
     write_files(&root, &files)
+}
+
+/// Runs every crowd crossing, replaces the committed records with the runs' and returns the
+/// section built from them.
+fn crossings(root: &std::path::Path, progress: &dyn Fn(&str)) -> Result<String, String> {
+    let commit = xtask::records::git_commit(root);
+    let batches = xtask::crowds::run_records(&commit, progress)?;
+    let set = xtask::records::RecordSet { batches };
+    xtask::records::write_set(root, xtask::crowds::CROSSINGS_RECORDS, &set)?;
+    xtask::crowds::markdown(&set)
 }
 
 /// Writes generated files under the workspace root, naming each; the first failure ends it.

@@ -33,6 +33,10 @@ pub const MEDIUM_END: &str = "<!-- AR and RBF: end -->";
 pub const SLOW_BEGIN: &str = "<!-- slow section: begin (BP rows and fit times; rewritten by `cargo xtask pedestrians` only) -->";
 /// Marks its end.
 pub const SLOW_END: &str = "<!-- slow section: end -->";
+/// Marks the start of the crowd crossings, built from their records.
+pub const CROSSINGS_BEGIN: &str = "<!-- crossings: begin (built from data/records/crossings/, which `cargo xtask pedestrians` rewrites; checked against them) -->";
+/// Marks its end.
+pub const CROSSINGS_END: &str = "<!-- crossings: end -->";
 
 /// One benchmark: its recordings cut into windows under both protocols.
 pub struct Benchmark {
@@ -719,14 +723,26 @@ fn fit_times(out: &mut String, all: &[&Row]) {
     }
 }
 
-/// The whole file, given its three parts.
-pub fn assemble(fast: &str, medium: &str, slow: &str) -> String {
+/// The whole file, given its four parts.
+pub fn assemble(fast: &str, medium: &str, slow: &str, crossings: &str) -> String {
     format!(
-        "{}\n\n{MEDIUM_BEGIN}\n\n{}\n{MEDIUM_END}\n\n{SLOW_BEGIN}\n\n{}\n{SLOW_END}\n",
+        "{}\n\n{MEDIUM_BEGIN}\n\n{}\n{MEDIUM_END}\n\n{SLOW_BEGIN}\n\n{}\n{SLOW_END}\n\n{CROSSINGS_BEGIN}\n\n{}\n{CROSSINGS_END}\n",
         fast.trim_end(),
         medium.trim_end(),
-        slow.trim_end()
+        slow.trim_end(),
+        crossings.trim_end()
     )
+}
+
+/// The crossings section of an existing file (empty if it has none).
+pub fn crossings_of(file: &str) -> String {
+    between(file, CROSSINGS_BEGIN, CROSSINGS_END)
+}
+
+/// The crossings section, from the committed records.
+pub fn crossings_section() -> Result<String, String> {
+    let dir = crate::workspace_root().join(crate::crowds::CROSSINGS_RECORDS);
+    crate::crowds::markdown(&crate::records::RecordSet::load(&dir)?)
 }
 
 /// The text between two markers of an existing file (empty if it has none).
@@ -747,23 +763,28 @@ pub fn slow_section(file: &str) -> String {
     between(file, SLOW_BEGIN, SLOW_END)
 }
 
-/// The files with the fast part (and, with `medium`, the AR and RBF section) regenerated and
-/// the rest kept from `current`, and the picture: what `--quick` writes and `--check` expects
+/// The files with the fast part (and, with `medium`, the AR and RBF section) regenerated, the
+/// crossings built from their records, and the rest kept from `current`, and the picture: what `--quick` writes and `--check` expects
 /// (`medium`), and what `cargo test` expects (not `medium`).
-pub fn files_keeping(data: &[Benchmark], current: &str, medium: bool) -> crate::Files {
+pub fn files_keeping(
+    data: &[Benchmark],
+    current: &str,
+    medium: bool,
+) -> Result<crate::Files, String> {
     let (fast, _) = fast_markdown(data, &|_| {});
     let medium = if medium {
         medium_markdown(data, &|_| {}).0
     } else {
         medium_section(current)
     };
-    vec![
+    let crossings = crossings_section()?;
+    Ok(vec![
         (
             PEDESTRIANS_PATH.to_string(),
-            assemble(&fast, &medium, &slow_section(current)),
+            assemble(&fast, &medium, &slow_section(current), &crossings),
         ),
         (PICTURE_PATH.to_string(), picture(data)),
-    ]
+    ])
 }
 
 /// The methods the picture shows, in its colours' order.

@@ -1,31 +1,57 @@
-//! Table 3 (PPIDE against A* in dynamic worlds) and the obstacle-speed sweep the paper lacks.
+//! Table 3 (PPIDE against A* in dynamic worlds), the obstacle-speed sweep the paper lacks and
+//! the timed mode's margin: the batches of runs they need ([`batches`]), and their markdown
+//! built from those batches' records ([`full_markdown`]). The smoke version runs in-process.
+//! A new row is one more entry in a row list; a new table, one more batch list and renderer.
 
 use crate::paper::TABLE3;
+use crate::records::RecordSet;
 use ppide_astar::GridAstar;
-use ppide_planner::bench::{SETUP, Setup, Summary, batch, shown, summarize};
+use ppide_planner::bench::{BatchRun, SETUP, Setup, Summary, batch, shown, summarize};
 use ppide_planner::{Forecast, Safety, SimConfig};
 use ppide_predict::{PredictorKind, Settings};
-use ppide_spacetime::{Comparison, SeededReference, compare, reference_batch};
+use ppide_records::{BenchSetup, TABLE3_HEADER, pct, table3_row};
+use ppide_spacetime::{Comparison, SeededReference, Yardstick, compare, compare_with};
+use std::collections::HashMap;
 use std::fmt::Write;
 use std::sync::Arc;
 
-/// Runs per cell of the full Table 3 (the paper's 500).
-pub const FULL_SIMS: u64 = 500;
-/// Runs per cell of the smoke version that `cargo test` regenerates.
-pub const SMOKE_SIMS: u64 = 4;
-/// Runs per point of the speed sweep.
-pub const SWEEP_SIMS: u64 = 100;
-/// Obstacle speeds of the sweep, as fractions of the robot's speed.
-pub const SWEEP_FRACTIONS: [f64; 7] = [0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5];
-
-/// The two round planners of Table 3.
-#[derive(Clone, Copy)]
-enum Which {
-    Ppide,
-    Astar,
+/// Runs per batch of each table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Scale {
+    /// Runs per Table 3 row (the paper's 500).
+    pub table3: u64,
+    /// Runs per point of the speed sweep.
+    pub sweep: u64,
+    /// Runs per margin.
+    pub margin: u64,
 }
 
-/// One row's settings.
+/// The full tables' scale.
+pub const FULL: Scale = Scale {
+    table3: 500,
+    sweep: 100,
+    margin: 200,
+};
+
+impl Scale {
+    /// The full scale with at most `sims` runs per batch (a preview, or a test).
+    pub fn at_most(sims: u64) -> Scale {
+        Scale {
+            table3: FULL.table3.min(sims),
+            sweep: FULL.sweep.min(sims),
+            margin: FULL.margin.min(sims),
+        }
+    }
+}
+
+/// Runs per cell of the smoke version that `cargo test` regenerates.
+pub const SMOKE_SIMS: u64 = 4;
+/// Obstacle speeds of the sweep, as fractions of the robot's speed.
+pub const SWEEP_FRACTIONS: [f64; 7] = [0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5];
+/// Margins tried for the timed mode's default.
+pub const MARGINS: [f64; 5] = [0.0, 0.05, 0.1, 0.2, 0.4];
+
+/// One row's settings (PPIDE and A* alike).
 #[derive(Clone, Copy)]
 struct Row {
     kind: Option<PredictorKind>,
@@ -33,13 +59,6 @@ struct Row {
     radius: f64,
     noise: f64,
 }
-
-const ROWS_PAPER: [Row; 4] = [
-    Row::paper(Some(PredictorKind::Bp), Safety::Snapshot),
-    Row::paper(Some(PredictorKind::Bp), Safety::Swept),
-    Row::paper(Some(PredictorKind::Ar), Safety::Snapshot),
-    Row::paper(Some(PredictorKind::Ar), Safety::Swept),
-];
 
 impl Row {
     const fn paper(kind: Option<PredictorKind>, safety: Safety) -> Row {
@@ -61,8 +80,13 @@ impl Row {
     }
 }
 
-/// The timed rows: every predictor at radius 0 and 0.5, and AR with sensing noise.
-const ROWS_TIMED: [Row; 7] = [
+/// Table 3's rows: the paper's modes, then every predictor timed at radius 0 and 0.5, and AR
+/// with sensing noise.
+const ROWS: [Row; 11] = [
+    Row::paper(Some(PredictorKind::Bp), Safety::Snapshot),
+    Row::paper(Some(PredictorKind::Bp), Safety::Swept),
+    Row::paper(Some(PredictorKind::Ar), Safety::Snapshot),
+    Row::paper(Some(PredictorKind::Ar), Safety::Swept),
     Row::timed(None, 0.0, 0.0),
     Row::timed(Some(PredictorKind::Ar), 0.0, 0.0),
     Row::timed(Some(PredictorKind::Bp), 0.0, 0.0),
@@ -72,6 +96,13 @@ const ROWS_TIMED: [Row; 7] = [
     Row::timed(Some(PredictorKind::Ar), 0.0, 0.05),
 ];
 
+/// The smoke version's rows.
+const SMOKE_ROWS: [Row; 3] = [
+    Row::paper(Some(PredictorKind::Ar), Safety::Swept),
+    Row::timed(Some(PredictorKind::Ar), 0.0, 0.0),
+    Row::timed(Some(PredictorKind::Ar), 0.5, 0.0),
+];
+
 /// The oracle (`None`) or a predictor with the default settings.
 pub(crate) fn forecast(kind: Option<PredictorKind>) -> Forecast {
     kind.map_or(Forecast::Oracle, |k| {
@@ -79,46 +110,80 @@ pub(crate) fn forecast(kind: Option<PredictorKind>) -> Forecast {
     })
 }
 
-fn config(planner: Which, row: &Row) -> SimConfig {
-    let forecast = forecast(row.kind);
-    let mut c = match planner {
-        Which::Ppide => SimConfig::ppide(forecast),
-        Which::Astar => SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", forecast),
+/// A row's batch: PPIDE and A* on `sims` scenes of `n` obstacles and `v` vertices.
+fn row_setup((n, v): (usize, usize), sims: u64, row: &Row) -> BenchSetup {
+    let mut s = BenchSetup::new(n, v, sims);
+    s.predictor = forecast(row.kind).name().to_string();
+    s.safety = row.safety;
+    s.radius = row.radius;
+    s.sensor_noise = row.noise;
+    s
+}
+
+/// The space-time reference's batch at one radius (margin 0), carrying its own verdicts.
+fn reference_setup((n, v): (usize, usize), sims: u64, radius: f64) -> BenchSetup {
+    let mut s = BenchSetup::new(n, v, sims);
+    s.planners = vec!["spacetime".to_string()];
+    s.predictor = Forecast::Oracle.name().to_string();
+    s.reference = true;
+    s.radius = radius;
+    s
+}
+
+/// A sweep point's batch: PPIDE alone, obstacles up to `fraction` of the robot's speed.
+fn sweep_setup(
+    sims: u64,
+    kind: Option<PredictorKind>,
+    safety: Safety,
+    fraction: f64,
+) -> BenchSetup {
+    let mut s = row_setup((10, 50), sims, &Row::paper(kind, safety));
+    s.planners = vec!["ppide".to_string()];
+    s.max_obstacle_speed = fraction * ppide_scene::DEFAULT_SPEED;
+    s
+}
+
+/// A margin row's batch: PPIDE and A*, AR prediction, timed, point robot.
+fn margin_setup(size: (usize, usize), sims: u64, margin: f64) -> BenchSetup {
+    let mut s = row_setup(size, sims, &Row::timed(Some(PredictorKind::Ar), 0.0, 0.0));
+    s.margin = Some(margin);
+    s
+}
+
+/// The sweep's predictors.
+const SWEEP_KINDS: [Option<PredictorKind>; 3] =
+    [None, Some(PredictorKind::Ar), Some(PredictorKind::Bp)];
+/// The margin table's sizes.
+const MARGIN_SIZES: [(usize, usize); 2] = [(10, 50), (50, 250)];
+
+/// Every batch the full section needs, each once, in the order the tables use them.
+pub fn batches(scale: Scale) -> Vec<BenchSetup> {
+    let mut out: Vec<BenchSetup> = Vec::new();
+    let mut add = |s: BenchSetup| {
+        if !out.contains(&s) {
+            out.push(s);
+        }
+    };
+    for &(n, v, ..) in &TABLE3 {
+        for row in &ROWS {
+            add(reference_setup((n, v), scale.table3, row.radius));
+            add(row_setup((n, v), scale.table3, row));
+        }
     }
-    .safety(row.safety);
-    c.sensor_noise = row.noise;
-    c
+    for kind in SWEEP_KINDS {
+        for safety in Safety::ALL {
+            for f in SWEEP_FRACTIONS {
+                add(sweep_setup(scale.sweep, kind, safety, f));
+            }
+        }
+    }
+    for size in MARGIN_SIZES {
+        for m in MARGINS {
+            add(margin_setup(size, scale.margin, m));
+        }
+    }
+    out
 }
-
-fn pct(x: f64) -> String {
-    format!("{:.1}%", 100.0 * x)
-}
-
-/// The deterministic columns of a summary (no compute times), as a markdown row, with the
-/// planner's runs measured against the space-time reference's on the same scenes.
-fn outcome_row(s: &Summary, vs: &Comparison) -> String {
-    format!(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-        s.planner,
-        s.predictor,
-        s.safety,
-        s.radius,
-        s.margin,
-        s.sensor_noise,
-        pct(s.success_rate),
-        pct(s.collision_free_rate),
-        s.collisions,
-        shown(s.min_clearance, 3),
-        s.unsafe_rounds,
-        shown(s.mean_ratio, 4),
-        shown(s.mean_optimum_ratio, 4),
-        shown(s.mean_travel_time, 1),
-        shown(vs.mean_time_ratio, 4),
-        vs.collisions_avoidable
-    )
-}
-
-const OUTCOME_HEADER: &str = "| planner | predictor | safety | radius / m | margin / m | noise / m | reached | runs without collision | collisions | min clearance / m | unsafe rounds | mean R | mean R* | mean travel time / s | travel time / reference's, mean | collisions the reference avoided |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 /// One row's result: its summary, the R of each arrived run, and the comparison with the
 /// reference.
@@ -128,73 +193,76 @@ struct Outcome {
     vs: Comparison,
 }
 
-/// The space-time reference on the same scenes, once per robot radius: its own row first.
-fn reference_outcome(
-    sims: u64,
-    (n, v): (usize, usize),
-    setup: Setup,
-    progress: &dyn Fn(&str),
-) -> Option<(Outcome, Vec<SeededReference>)> {
-    let clock = std::time::Instant::now();
-    let settings = ppide_spacetime::Settings::default();
-    let references = reference_batch(sims, 1, (n, v), setup, &settings, &|| {}).ok()?;
-    progress(&format!(
-        "table 3, {n} obstacles, spacetime reference radius {}: {:.1} s",
-        setup.radius,
-        clock.elapsed().as_secs_f64()
-    ));
-    let runs: Vec<_> = references.iter().map(SeededReference::batch_run).collect();
-    let outcome = Outcome {
-        summary: summarize(&runs),
-        ratios: Vec::new(),
-        vs: compare(&runs, &references),
-    };
-    Some((outcome, references))
+impl Outcome {
+    fn of(runs: &[BatchRun], verdicts: &HashMap<u64, Yardstick>) -> Outcome {
+        Outcome {
+            summary: summarize(runs),
+            ratios: runs.iter().filter_map(|r| r.report.ratio).collect(),
+            vs: compare_with(runs, |s| verdicts.get(&s).copied()),
+        }
+    }
 }
 
-/// Runs every row for both planners at one size, each radius's reference row before its first
-/// row; in order.
-fn rows(sims: u64, n: usize, v: usize, rows: &[Row], progress: &dyn Fn(&str)) -> Vec<Outcome> {
+/// The smoke rows, run in-process, each radius's reference row before its first row.
+fn smoke_rows(sims: u64, n: usize, v: usize) -> Vec<Outcome> {
     let mut out = Vec::new();
     let mut references: Vec<(f64, Vec<SeededReference>)> = Vec::new();
-    for row in rows {
+    for row in &SMOKE_ROWS {
         let setup = Setup {
             radius: row.radius,
             ..SETUP
         };
         if !references.iter().any(|(r, _)| *r == row.radius) {
-            if let Some((outcome, refs)) = reference_outcome(sims, (n, v), setup, progress) {
-                out.push(outcome);
-                references.push((row.radius, refs));
-            }
+            let settings = ppide_spacetime::Settings::default();
+            let Ok(refs) =
+                ppide_spacetime::reference_batch(sims, 1, (n, v), setup, &settings, &|| {})
+            else {
+                continue;
+            };
+            let runs: Vec<_> = refs.iter().map(SeededReference::batch_run).collect();
+            out.push(Outcome {
+                summary: summarize(&runs),
+                ratios: Vec::new(),
+                vs: compare(&runs, &refs),
+            });
+            references.push((row.radius, refs));
         }
         let yardstick = references
             .iter()
             .find(|(r, _)| *r == row.radius)
             .map_or(&[][..], |(_, refs)| refs.as_slice());
-        let configs = [config(Which::Ppide, row), config(Which::Astar, row)];
-        let clock = std::time::Instant::now();
+        let configs = [Which::Ppide, Which::Astar].map(|w| config(w, row));
         let Ok(results) = batch(sims, 1, n, v, setup, &configs, &|| {}) else {
             continue;
         };
-        progress(&format!(
-            "table 3, {n} obstacles, {} {} radius {} noise {}: {:.1} s",
-            forecast(row.kind).name(),
-            row.safety,
-            row.radius,
-            row.noise,
-            clock.elapsed().as_secs_f64()
-        ));
         for runs in &results {
-            let ratios = runs.iter().filter_map(|r| r.report.ratio).collect();
             out.push(Outcome {
                 summary: summarize(runs),
-                ratios,
+                ratios: Vec::new(),
                 vs: compare(runs, yardstick),
             });
         }
     }
     out
+}
+
+/// The round planners of the smoke rows.
+#[derive(Clone, Copy)]
+enum Which {
+    Ppide,
+    Astar,
+}
+
+/// The loop as `ppide bench` configures it for a row.
+fn config(planner: Which, row: &Row) -> SimConfig {
+    let forecast = forecast(row.kind);
+    let mut c = match planner {
+        Which::Ppide => SimConfig::ppide(forecast),
+        Which::Astar => SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", forecast),
+    }
+    .safety(row.safety);
+    c.sensor_noise = row.noise;
+    c
 }
 
 fn setup_text(setup: &Setup) -> String {
@@ -224,19 +292,14 @@ pub fn smoke_markdown() -> String {
          stale table. Outcome columns only (compute times differ between runs). 10 obstacles / 50 \
          vertices, AR predictor; the spacetime rows are the space-time reference, one per radius.\n"
     );
-    out.push_str(OUTCOME_HEADER);
-    let smoke = [
-        Row::paper(Some(PredictorKind::Ar), Safety::Swept),
-        Row::timed(Some(PredictorKind::Ar), 0.0, 0.0),
-        Row::timed(Some(PredictorKind::Ar), 0.5, 0.0),
-    ];
-    for o in rows(SMOKE_SIMS, 10, 50, &smoke, &|_| {}) {
-        let _ = writeln!(out, "{}", outcome_row(&o.summary, &o.vs));
+    out.push_str(TABLE3_HEADER);
+    for o in smoke_rows(SMOKE_SIMS, 10, 50) {
+        let _ = writeln!(out, "{}", table3_row(&o.summary, Some(&o.vs)));
     }
     out
 }
 
-/// The compute-time row of a summary (not checked: it differs between runs).
+/// The compute-time row of a summary (measured when the records were made).
 fn timing_row(n: usize, s: &Summary) -> String {
     format!(
         "| {n} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
@@ -252,16 +315,56 @@ fn timing_row(n: usize, s: &Summary) -> String {
     )
 }
 
-/// The full Table 3 and the speed sweep (slow: BP rows; `cargo xtask tables` prints timings),
-/// with their plots.
-pub fn full_markdown(progress: &dyn Fn(&str)) -> (String, crate::Files) {
+/// The reference's verdicts on a batch's scenes, by seed.
+fn verdicts(records: &ppide_records::Records) -> HashMap<u64, Yardstick> {
+    records
+        .runs
+        .iter()
+        .filter_map(|r| Some((r.key, r.yardstick()?)))
+        .collect()
+}
+
+/// Table 3 at one size from the records: every row's outcomes, each radius's reference first.
+fn size_outcomes(
+    records: &RecordSet,
+    size: (usize, usize),
+    sims: u64,
+) -> Result<Vec<Outcome>, String> {
+    let mut out = Vec::new();
+    let mut references: Vec<(f64, HashMap<u64, Yardstick>)> = Vec::new();
+    for row in &ROWS {
+        if !references.iter().any(|(r, _)| *r == row.radius) {
+            let refs = records.get(&reference_setup(size, sims, row.radius))?;
+            let v = verdicts(refs);
+            let mut o = Outcome::of(&refs.batch_runs("spacetime"), &v);
+            o.ratios.clear();
+            out.push(o);
+            references.push((row.radius, v));
+        }
+        let v = references
+            .iter()
+            .find(|(r, _)| *r == row.radius)
+            .map(|(_, v)| v)
+            .ok_or("no reference")?;
+        let rec = records.get(&row_setup(size, sims, row))?;
+        for p in &rec.header.planners {
+            out.push(Outcome::of(&rec.batch_runs(p), v));
+        }
+    }
+    Ok(out)
+}
+
+/// The full Table 3, the speed sweep and the margin table, from their records, with their
+/// plots.
+pub fn full_markdown(records: &RecordSet, scale: Scale) -> Result<(String, crate::Files), String> {
     let mut files = Vec::new();
     let mut out = String::new();
     out.push_str("## Table 3: PPIDE against A* among moving obstacles\n\n");
     out.push_str(&setup_text(&SETUP));
+    let sims = scale.table3;
     let _ = writeln!(
         out,
-        "\n{FULL_SIMS} runs a row (seeds 1..{FULL_SIMS}, the same scenes in every row). \"Average Time Cost/s\" \
+        "\n{sims} runs a row (seeds 1..{sims}, the same scenes in every row). \"Average Time Cost/s\" \
          in the paper is ambiguous: Matlab compute time, or the robot's travel time at 3 m/s. We report both: \
          the travel time (simulated seconds, waiting included) and the compute time per round on this 2-core \
          machine. R and the travel time are over the runs that reached the goal; R* is the exact optimum's on \
@@ -274,7 +377,8 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> (String, crate::Files) {
          on the same scenes. The last two columns measure every row against it, scene by scene: the mean \
          of the row's travel time over the reference's (runs where both arrived), and the row's \
          collisions in scenes where the reference found a collision-free trajectory (collisions that \
-         could have been avoided).\n"
+         could have been avoided).\n\n{}\n",
+        records.provenance()
     );
     let mut timing = String::from(
         "| obstacles | planner | predictor | safety | radius | noise | mean plan compute / run, ms | median plan per round, µs | median plan + safety check per round, µs | mean predict compute / run, ms |\n|---|---|---|---|---|---|---|---|---|---|\n",
@@ -285,12 +389,10 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> (String, crate::Files) {
             out,
             "The paper: PPIDE average time cost {p_time} s, R = {p_r}; A* {a_time} s, R = {a_r}.\n"
         );
-        out.push_str(OUTCOME_HEADER);
-        let mut all: Vec<Row> = ROWS_PAPER.to_vec();
-        all.extend(ROWS_TIMED);
-        let results = rows(FULL_SIMS, n, v, &all, progress);
+        out.push_str(TABLE3_HEADER);
+        let results = size_outcomes(records, (n, v), sims)?;
         for o in &results {
-            let _ = writeln!(out, "{}", outcome_row(&o.summary, &o.vs));
+            let _ = writeln!(out, "{}", table3_row(&o.summary, Some(&o.vs)));
             let _ = writeln!(timing, "{}", timing_row(n, &o.summary));
         }
         let ratios: Vec<(String, Vec<f64>)> = results
@@ -324,73 +426,56 @@ pub fn full_markdown(progress: &dyn Fn(&str)) -> (String, crate::Files) {
             ),
         ));
     }
-    out.push_str("### Compute time (measured when this file was generated; not checked, it differs between runs)\n\n");
+    out.push_str(
+        "### Compute time (measured when the records were made; they differ between runs)\n\n",
+    );
     out.push_str(&timing);
-    let (sweep, plot) = sweep_markdown(progress);
+    let (sweep, plot) = sweep_markdown(records, scale.sweep)?;
     out.push_str(&sweep);
     files.push(("docs/images/speed-sweep.svg".to_string(), plot));
-    out.push_str(&margin_markdown(progress));
-    (out, files)
+    out.push_str(&margin_markdown(records, scale.margin)?);
+    Ok((out, files))
 }
 
-/// Margins tried for the timed mode's default.
-pub const MARGINS: [f64; 5] = [0.0, 0.05, 0.1, 0.2, 0.4];
-/// Runs per margin.
-pub const MARGIN_SIMS: u64 = 200;
-
 /// The timed mode's outcome against its margin: what the default is chosen from.
-fn margin_markdown(progress: &dyn Fn(&str)) -> String {
+fn margin_markdown(records: &RecordSet, sims: u64) -> Result<String, String> {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "\n## The timed mode's margin\n\nTimed safety, point robot, {MARGIN_SIMS} runs a row (seeds 1..{MARGIN_SIMS}), \
+        "\n## The timed mode's margin\n\nTimed safety, point robot, {sims} runs a row (seeds 1..{sims}), \
          at 10 obstacles / 50 vertices and 50 / 250, AR prediction; the default margin is chosen from this table.\n"
     );
     out.push_str("| obstacles | planner | predictor | margin / m | runs without collision | collisions | mean travel time / s |\n|---|---|---|---|---|---|---|\n");
-    for (n, v) in [(10, 50), (50, 250)] {
-        // AR only: the default is chosen on it, and BP's rows would add about half an hour.
-        for kind in [PredictorKind::Ar] {
-            for m in MARGINS {
-                let row = Row::timed(Some(kind), 0.0, 0.0);
-                let mut configs = [config(Which::Ppide, &row), config(Which::Astar, &row)];
-                for c in &mut configs {
-                    c.margin = m;
-                }
-                let clock = std::time::Instant::now();
-                let Ok(results) = batch(MARGIN_SIMS, 1, n, v, SETUP, &configs, &|| {}) else {
-                    continue;
-                };
-                for runs in &results {
-                    let s = summarize(runs);
-                    let _ = writeln!(
-                        out,
-                        "| {n} | {} | {} | {m} | {} | {} | {} |",
-                        s.planner,
-                        s.predictor,
-                        pct(s.collision_free_rate),
-                        s.collisions,
-                        shown(s.mean_travel_time, 1)
-                    );
-                }
-                progress(&format!(
-                    "margin {m}, {n} obstacles, {}: {:.1} s",
-                    kind.name(),
-                    clock.elapsed().as_secs_f64()
-                ));
+    // AR only: the default is chosen on it, and BP's rows would add about half an hour.
+    for size in MARGIN_SIZES {
+        for m in MARGINS {
+            let rec = records.get(&margin_setup(size, sims, m))?;
+            for p in &rec.header.planners {
+                let s = summarize(&rec.batch_runs(p));
+                let _ = writeln!(
+                    out,
+                    "| {} | {} | {} | {m} | {} | {} | {} |",
+                    size.0,
+                    s.planner,
+                    s.predictor,
+                    pct(s.collision_free_rate),
+                    s.collisions,
+                    shown(s.mean_travel_time, 1)
+                );
             }
         }
     }
-    out
+    Ok(out)
 }
 
 /// Success against obstacle speed for every safety mode, with its plot.
-fn sweep_markdown(progress: &dyn Fn(&str)) -> (String, String) {
+fn sweep_markdown(records: &RecordSet, sims: u64) -> Result<(String, String), String> {
     use ppide_viz::plot::{Series, line_plot};
     let mut out = String::new();
     out.push_str("\n## Success against obstacle speed (beyond the paper)\n\n");
     let _ = writeln!(
         out,
-        "PPIDE, 10 obstacles / 50 vertices, point robot, {SWEEP_SIMS} runs a point, obstacle speeds up to the given \
+        "PPIDE, 10 obstacles / 50 vertices, point robot, {sims} runs a point, obstacle speeds up to the given \
          multiple of the robot's 3 m/s; each cell: share of runs reaching the goal / share of runs without any \
          collision / mean R.\n"
     );
@@ -404,51 +489,31 @@ fn sweep_markdown(progress: &dyn Fn(&str)) -> (String, String) {
     }
     out.push('\n');
     let mut curves = Vec::new();
-    for kind in [None, Some(PredictorKind::Ar), Some(PredictorKind::Bp)] {
+    for kind in SWEEP_KINDS {
         for safety in Safety::ALL {
-            let clock = std::time::Instant::now();
             let name = forecast(kind).name();
             let _ = write!(out, "| {name} | {safety} |");
             let mut points = Vec::new();
             for f in SWEEP_FRACTIONS {
-                let setup = Setup {
-                    max_obstacle_speed: f * ppide_scene::DEFAULT_SPEED,
-                    ..SETUP
-                };
-                let row = Row::paper(kind, safety);
-                let summary = batch(
-                    SWEEP_SIMS,
-                    1,
-                    10,
-                    50,
-                    setup,
-                    &[config(Which::Ppide, &row)],
-                    &|| {},
-                )
-                .ok()
-                .and_then(|r| r.first().map(|runs| summarize(runs)));
-                let cell = summary.as_ref().map_or("n/a".to_string(), |s| {
-                    format!(
-                        "{} / {} / {}",
-                        pct(s.success_rate),
-                        pct(s.collision_free_rate),
-                        shown(s.mean_ratio, 3)
-                    )
-                });
-                if let Some(s) = &summary {
-                    points.push((f, s.collision_free_rate));
-                }
-                let _ = write!(out, " {cell} |");
+                let s = summarize(
+                    &records
+                        .get(&sweep_setup(sims, kind, safety, f))?
+                        .batch_runs("ppide"),
+                );
+                let _ = write!(
+                    out,
+                    " {} / {} / {} |",
+                    pct(s.success_rate),
+                    pct(s.collision_free_rate),
+                    shown(s.mean_ratio, 3)
+                );
+                points.push((f, s.collision_free_rate));
             }
             curves.push(Series {
                 name: format!("{name}, {safety}"),
                 points,
             });
             out.push('\n');
-            progress(&format!(
-                "sweep {name} {safety}: {:.1} s",
-                clock.elapsed().as_secs_f64()
-            ));
         }
     }
     out.push_str("\n![Runs without collision against obstacle speed](images/speed-sweep.svg)\n");
@@ -459,5 +524,20 @@ fn sweep_markdown(progress: &dyn Fn(&str)) -> (String, String) {
         &curves,
         false,
     );
-    (out, plot)
+    Ok((out, plot))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_batch_has_its_own_file_name() {
+        let all = batches(FULL);
+        assert_eq!(all.len(), 2 * (2 + 11) + 3 * 3 * 7 + 2 * 5);
+        let mut names: Vec<String> = all.iter().map(BenchSetup::name).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), all.len());
+    }
 }

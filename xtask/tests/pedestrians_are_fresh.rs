@@ -11,7 +11,8 @@ fn docs_pedestrians_md_and_its_picture_are_up_to_date() {
     let root = xtask::workspace_root();
     let data = ped::load().expect("data/eth-ucy is in the repository");
     let current = std::fs::read_to_string(root.join(ped::PEDESTRIANS_PATH)).unwrap_or_default();
-    for (file, text) in ped::files_keeping(&data, &current, false) {
+    for (file, text) in ped::files_keeping(&data, &current, false).expect("the crossings' records")
+    {
         let on_disk = std::fs::read_to_string(root.join(&file)).unwrap_or_default();
         assert!(
             xtask::fresh::same_at_printed_precision(&on_disk, &text),

@@ -5,9 +5,10 @@ use crate::plan::{display_name, load, write_file};
 use crate::predict::parse_predictor;
 use clap::{Args, ValueEnum};
 use ppide_astar::GridAstar;
-use ppide_planner::bench::{BatchRun, SETUP, Setup, batch, shown, summarize};
+use ppide_planner::bench::{BatchRun, SETUP, Setup, batch};
 use ppide_planner::{Forecast, Safety, SimConfig, run};
 use ppide_predict::Settings;
+use ppide_records::{BenchSetup, Header, Keys, Record, Records, Shard};
 use ppide_search::PaperSearch;
 use std::io::IsTerminal;
 use std::sync::Arc;
@@ -358,10 +359,91 @@ pub struct BenchArgs {
     /// keeps around the start and goal).
     #[arg(long, default_value_t = 0.0)]
     radius: f64,
-    /// One JSON line per run instead of the summary.
+    /// Print the records instead of the summary: a header line naming the whole setup, then
+    /// one JSON line per run (`ppide summarize` reads them back).
     #[arg(long)]
     jsonl: bool,
+    /// Make only part K of N of the batch (1 <= K <= N): the seeds split into N contiguous
+    /// ranges of nearly equal size, in order. The records' header names the whole batch, so
+    /// `ppide summarize` merges the parts back (docs/cluster.md).
+    #[arg(long, value_parser = parse_shard)]
+    shard: Option<Shard>,
+    /// Also write the records to this file (written to FILE.partial, renamed when complete:
+    /// a file that exists is whole).
+    #[arg(long)]
+    out: Option<String>,
 }
+
+fn parse_shard(s: &str) -> Result<Shard, String> {
+    s.parse()
+        .map_err(|e: ppide_records::BadShard| e.to_string())
+}
+
+/// The setup the records' header names: every option of the bench but where its output goes
+/// and which shard it makes (destructured in full, so that a new option cannot be left out).
+fn records_setup(args: &BenchArgs, planners: &[DynPlanner]) -> BenchSetup {
+    let BenchArgs {
+        sims,
+        obstacles,
+        vertices,
+        seed,
+        planner: _,
+        reference,
+        common,
+        max_obstacle_speed,
+        radius,
+        jsonl: _,
+        shard: _,
+        out: _,
+    } = args;
+    let LoopArgs {
+        predictor,
+        safety,
+        margin,
+        sensor_noise,
+        noise_seed,
+        horizon,
+        smooth,
+        cell,
+        reference_cell,
+        reference_moves,
+    } = common;
+    BenchSetup {
+        obstacles: *obstacles,
+        vertices: *vertices,
+        seed: *seed,
+        sims: *sims,
+        planners: planners
+            .iter()
+            .map(|p| planner_name(*p).to_string())
+            .collect(),
+        reference: *reference,
+        predictor: predictor.name().to_string(),
+        safety: *safety,
+        margin: *margin,
+        sensor_noise: *sensor_noise,
+        noise_seed: *noise_seed,
+        horizon: *horizon,
+        smooth: *smooth,
+        cell: *cell,
+        reference_cell: *reference_cell,
+        reference_moves: *reference_moves,
+        max_obstacle_speed: *max_obstacle_speed,
+        radius: *radius,
+    }
+}
+
+/// A planner's name in the reports.
+fn planner_name(p: DynPlanner) -> &'static str {
+    match p {
+        DynPlanner::Ppide => "ppide",
+        DynPlanner::Astar => "astar",
+        DynPlanner::Spacetime => "spacetime",
+    }
+}
+
+/// The commit this binary was built from (build.rs).
+pub const COMMIT: &str = env!("PPIDE_COMMIT");
 
 /// The largest robot radius `ppide bench` accepts, m: the generator keeps 3 m around the
 /// start and goal free.
@@ -377,21 +459,39 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
     } else {
         args.planner.clone()
     };
+    if let Some(p) = planners
+        .iter()
+        .enumerate()
+        .find_map(|(k, p)| planners[..k].contains(p).then_some(*p))
+    {
+        return Err(Failure::input(format!(
+            "planner: {} given twice",
+            planner_name(p)
+        )));
+    }
+    let shard = args.shard.unwrap_or(Shard::WHOLE);
+    if shard.count > args.sims {
+        return Err(Failure::input(format!(
+            "shard: {} parts of {} runs: at most one part a run",
+            shard.count, args.sims
+        )));
+    }
+    let (first, sims) = shard.range(args.seed, args.sims);
     let configs = planners
         .iter()
         .filter(|p| **p != DynPlanner::Spacetime)
         .map(|p| args.common.config(*p, [SETUP.size; 2]))
         .collect::<Result<Vec<_>, _>>()?;
     let references = References::new(args, &planners)?;
-    let bar = progress_bar(args.sims * (configs.len() + references.jobs()) as u64);
+    let bar = progress_bar(sims * (configs.len() + references.jobs()) as u64);
     let tick = || {
         if let Some(b) = &bar {
             b.inc(1);
         }
     };
     let round_results = batch(
-        args.sims,
-        args.seed,
+        sims,
+        first,
         args.obstacles,
         args.vertices,
         setup,
@@ -399,7 +499,7 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
         &tick,
     )
     .map_err(|e| Failure::input(e.to_string()))?;
-    let (spacetime, yardstick) = references.run(args, setup, &tick)?;
+    let (spacetime, yardstick) = references.run(args, (first, sims), setup, &tick)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
@@ -412,19 +512,54 @@ pub fn bench(args: &BenchArgs) -> Result<(), Failure> {
             _ => round_results.next().unwrap_or_default(),
         })
         .collect();
+    let bench_setup = records_setup(args, &planners);
+    let header = Header {
+        records: ppide_records::FORMAT,
+        kind: "bench".to_string(),
+        key: "seed".to_string(),
+        setup: serde_json::to_value(&bench_setup).unwrap_or_default(),
+        planners: bench_setup.planners.clone(),
+        commit: COMMIT.to_string(),
+        shard,
+        keys: Keys::Range { first, count: sims },
+    };
+    let runs = results
+        .iter()
+        .flatten()
+        .map(|r| record(r, yardstick.as_deref()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let records = Records { header, runs };
+    if let Some(path) = &args.out {
+        write_records(path, &records.text())?;
+    }
     if args.jsonl {
-        for runs in &results {
-            for r in runs {
-                out!("{}", jsonl_line(r, yardstick.as_deref()));
-            }
+        out!("{}", records.header.line());
+        for r in &records.runs {
+            out!("{}", r.line());
         }
         return Ok(());
     }
-    print_summaries(args, &results)?;
-    if let Some(refs) = &yardstick {
-        print_yardstick(&results, refs)?;
+    crate::summarize::print_summary(&bench_setup, &records)
+}
+
+/// Writes a record file whole or not at all: to FILE.partial, renamed to FILE when complete
+/// (a shard killed halfway leaves no FILE, so rerunning the missing files resumes a batch);
+/// its directory is made if need be.
+fn write_records(path: &str, text: &str) -> Result<(), Failure> {
+    let partial = format!("{path}.partial");
+    if let Some(dir) = std::path::Path::new(path).parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir).map_err(|e| Failure {
+                code: 3,
+                message: format!("{}: {e}", dir.display()),
+            })?;
+        }
     }
-    Ok(())
+    write_file(&partial, text)?;
+    std::fs::rename(&partial, path).map_err(|e| Failure {
+        code: 3,
+        message: format!("{path}: {e}"),
+    })
 }
 
 /// The batch's scene settings, with the bench's own bounds checked (sims, seed range, radius).
@@ -462,55 +597,6 @@ fn progress_bar(len: u64) -> Option<indicatif::ProgressBar> {
         );
         b
     })
-}
-
-/// The bench's human-readable table: a heading and one summary line per planner.
-fn print_summaries(args: &BenchArgs, results: &[Vec<BatchRun>]) -> Result<(), Failure> {
-    out!(
-        "{} runs each, {} obstacles / {} vertices, obstacles up to {} m/s, seeds {}..{}",
-        args.sims,
-        args.obstacles,
-        args.vertices,
-        args.max_obstacle_speed,
-        args.seed,
-        args.seed + args.sims - 1
-    );
-    out!(
-        "{:<9} {:<7} {:<9} {:>8} {:>9} {:>10} {:>9} {:>7} {:>7} {:>7} {:>9} {:>10} {:>10}",
-        "planner",
-        "predict",
-        "safety",
-        "success",
-        "no-crash",
-        "collisions",
-        "min clr/m",
-        "unsafe",
-        "R",
-        "R*",
-        "travel/s",
-        "plan us",
-        "round us"
-    );
-    for runs in results {
-        let s = summarize(runs);
-        out!(
-            "{:<9} {:<7} {:<9} {:>7.1}% {:>8.1}% {:>10} {:>9} {:>7} {:>7} {:>7} {:>9} {:>10} {:>10}",
-            s.planner,
-            s.predictor,
-            s.safety,
-            100.0 * s.success_rate,
-            100.0 * s.collision_free_rate,
-            s.collisions,
-            shown(s.min_clearance, 3),
-            s.unsafe_rounds,
-            shown(s.mean_ratio, 4),
-            shown(s.mean_optimum_ratio, 4),
-            shown(s.mean_travel_time, 1),
-            shown(s.median_round_plan_micros, 1),
-            shown(s.median_round_micros, 1)
-        );
-    }
-    Ok(())
 }
 
 /// The space-time reference runs a bench needs: as a planner of its own (`--planner
@@ -555,6 +641,7 @@ impl References {
     fn run(
         &self,
         args: &BenchArgs,
+        (first, sims): (u64, u64),
         setup: Setup,
         tick: &(dyn Fn() + Sync),
     ) -> Result<
@@ -566,8 +653,8 @@ impl References {
     > {
         let go = |settings: &ppide_spacetime::Settings| {
             ppide_spacetime::reference_batch(
-                args.sims,
-                args.seed,
+                sims,
+                first,
                 (args.obstacles, args.vertices),
                 setup,
                 settings,
@@ -585,65 +672,21 @@ impl References {
     }
 }
 
-/// A run's JSON line; with the yardstick, plus `reference_time` and `avoidable`.
-fn jsonl_line(r: &BatchRun, refs: Option<&[ppide_spacetime::SeededReference]>) -> String {
+/// A run's record: its JSON line, with the yardstick (`--reference`) the reference's verdict
+/// on the scene: `reference_time`, `avoidable`, `reference_micros` and `reference_failure`.
+fn record(
+    r: &BatchRun,
+    refs: Option<&[ppide_spacetime::SeededReference]>,
+) -> Result<Record, Failure> {
     let mut v = serde_json::to_value(r).unwrap_or_default();
     if let Some(y) = refs.and_then(|refs| refs.iter().find(|x| x.seed == r.seed)) {
-        let y = y.yardstick();
-        v["reference_time"] = serde_json::json!(y.reference_time);
-        v["avoidable"] = serde_json::json!(y.avoidable);
+        v["reference_time"] = serde_json::json!(y.run.reference_time);
+        v["avoidable"] = serde_json::json!(y.run.avoidable());
+        v["reference_micros"] = serde_json::json!(y.run.plan_micros);
+        v["reference_failure"] = serde_json::json!(y.run.failure);
     }
-    v.to_string()
-}
-
-/// The yardstick's summary: how often the reference found a trajectory, and every planner's
-/// travel time against it and collisions in avoidable runs.
-fn print_yardstick(
-    results: &[Vec<BatchRun>],
-    refs: &[ppide_spacetime::SeededReference],
-) -> Result<(), Failure> {
-    let found = refs.iter().filter(|r| r.run.avoidable()).count();
-    let mut micros: Vec<f64> = refs.iter().map(|r| r.run.plan_micros).collect();
-    micros.sort_by(f64::total_cmp);
-    out!(
-        "reference (spacetime, margin 0): a collision-free trajectory in {found} of {} runs; \
-         plan time median {} ms, max {} ms",
-        refs.len(),
-        shown(ppide_planner::median(&micros).map(|m| m / 1e3), 1),
-        shown(micros.last().map(|m| m / 1e3), 1)
-    );
-    for r in refs.iter().filter(|r| !r.run.avoidable()) {
-        out!(
-            "  seed {}: {}",
-            r.seed,
-            r.run.failure.as_deref().unwrap_or("")
-        );
-    }
-    out!(
-        "{:<9} {:<7} {:<9} {:>8} {:>14} {:>12} {:>20} {:>16}",
-        "planner",
-        "predict",
-        "safety",
-        "compared",
-        "time/ref mean",
-        "median",
-        "collisions avoidable",
-        "collisions other"
-    );
-    for runs in results {
-        let c = ppide_spacetime::compare(runs, refs);
-        let s = summarize(runs);
-        out!(
-            "{:<9} {:<7} {:<9} {:>8} {:>14} {:>12} {:>20} {:>16}",
-            s.planner,
-            s.predictor,
-            s.safety,
-            c.compared,
-            shown(c.mean_time_ratio, 4),
-            shown(c.median_time_ratio, 4),
-            c.collisions_avoidable,
-            c.collisions_other
-        );
-    }
-    Ok(())
+    let serde_json::Value::Object(fields) = v else {
+        return Err(Failure::input("a run report is a JSON object"));
+    };
+    Record::from_fields(fields, "seed").map_err(Failure::input)
 }

@@ -23,6 +23,7 @@ mod evaluate;
 mod import;
 mod plan;
 mod predict;
+mod summarize;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -62,6 +63,9 @@ enum Command {
     /// Run many random dynamic scenarios and summarise them (the paper's Table 3).
     #[command(allow_negative_numbers = true)]
     Bench(dynamic::BenchArgs),
+    /// Merge the records of `ppide bench` (shards in any order) and summarise them as `bench`
+    /// does, or as Table 3 rows (`--markdown`).
+    Summarize(summarize::SummarizeArgs),
     /// Draw a saved trace (from `simulate --trace`) as an HTML replay and/or an SVG strip.
     #[command(allow_negative_numbers = true)]
     Replay(dynamic::ReplayArgs),
@@ -171,6 +175,7 @@ fn main() -> ExitCode {
         Some(Command::Simulate(args)) => dynamic::simulate(&args),
         Some(Command::Bench(args)) => dynamic::bench(&args),
         Some(Command::Replay(args)) => dynamic::replay(&args),
+        Some(Command::Summarize(args)) => summarize::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

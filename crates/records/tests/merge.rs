@@ -101,8 +101,7 @@ fn a_duplicated_shard_or_run_is_refused() {
     text += &(run("astar", 2, 0) + "\n");
     let e = refusal(&[(name, text)]);
     assert_eq!(
-        e,
-        "s1.jsonl:6: duplicate run: astar seed 2 (also line 5)",
+        e, "s1.jsonl:6: duplicate run: astar seed 2 (also line 5)",
         "{e}"
     );
 }
@@ -120,7 +119,10 @@ fn shards_of_two_setups_or_builds_are_refused() {
     let (name, text) = shard(&s, 2);
     let text = text.replacen("\"commit\":\"abc\"", "\"commit\":\"def\"", 1);
     let e = refusal(&[shard(&s, 1), (name, text), shard(&s, 3)]);
-    assert!(e.starts_with("s2.jsonl:1: built from commit def, s1.jsonl from abc"), "{e}");
+    assert!(
+        e.starts_with("s2.jsonl:1: built from commit def, s1.jsonl from abc"),
+        "{e}"
+    );
     // Different batches side by side are grouped, not refused.
     let both = merge_all(&[shard(&s, 1), shard(&other, 1), shard(&s, 2), shard(&s, 3)]);
     let e = both.unwrap_err().to_string();
@@ -157,5 +159,8 @@ fn a_truncated_or_foreign_line_is_refused() {
     let bad_field = run("ppide", 3, 0).replace("\"waits\"", "\"waited\"");
     foreign[1] = &bad_field;
     let e = refusal(&[(name, foreign.join("\n"))]);
-    assert!(e.starts_with("s2.jsonl:2: record: unknown field `waited`"), "{e}");
+    assert!(
+        e.starts_with("s2.jsonl:2: record: unknown field `waited`"),
+        "{e}"
+    );
 }

@@ -1,0 +1,277 @@
+//! The records behind the slow tables: where they live, running their batches as shards of
+//! `ppide bench`, gathering shards from a directory, and verifying them by rerunning runs.
+
+use crate::table3::Scale;
+use ppide_records::{BenchSetup, Records, merge_all};
+use std::path::{Path, PathBuf};
+
+/// Where the records of docs/tables.md's full section are kept, relative to the workspace root:
+/// one gzipped record file per batch, and `scale.json`.
+pub const TABLES_RECORDS: &str = "data/records/tables";
+
+/// Where the full tables' shards go by default, relative to the workspace root.
+pub const SHARDS_DIR: &str = "target/records/tables";
+
+/// Record files in a directory (`*.jsonl` and `*.jsonl.gz`), sorted by name.
+fn record_files(dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut files: Vec<PathBuf> = entries
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| {
+            let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            name.ends_with(".jsonl") || name.ends_with(".jsonl.gz")
+        })
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+/// Batches of records, each whole.
+pub struct RecordSet {
+    /// The batches, in the order their files sort.
+    pub batches: Vec<Records>,
+}
+
+impl RecordSet {
+    /// Every batch whose shards are in `dir`, merged (every shard of each present).
+    pub fn load(dir: &Path) -> Result<RecordSet, String> {
+        let mut texts = Vec::new();
+        for f in record_files(dir)? {
+            let bytes = std::fs::read(&f).map_err(|e| format!("{}: {e}", f.display()))?;
+            let text = ppide_records::text(&bytes).map_err(|e| format!("{}: {e}", f.display()))?;
+            texts.push((f.display().to_string(), text));
+        }
+        let batches = merge_all(&texts).map_err(|e| e.to_string())?;
+        Ok(RecordSet { batches })
+    }
+
+    /// The batch of `ppide bench` with this setup.
+    pub fn get(&self, setup: &BenchSetup) -> Result<&Records, String> {
+        let wanted = serde_json::to_value(setup).unwrap_or_default();
+        self.batches
+            .iter()
+            .find(|b| b.header.kind == "bench" && b.header.setup == wanted)
+            .ok_or_else(|| {
+                format!(
+                    "no records of `ppide bench {}` ({})",
+                    setup.args().join(" "),
+                    setup.name()
+                )
+            })
+    }
+
+    /// Exactly these batches, in this order: an error names the first missing one, and
+    /// batches of no table are left out (named in `extra`).
+    pub fn select(&self, setups: &[BenchSetup]) -> Result<(RecordSet, Vec<String>), String> {
+        let batches = setups
+            .iter()
+            .map(|s| self.get(s).cloned())
+            .collect::<Result<Vec<_>, _>>()?;
+        let extra = self
+            .batches
+            .iter()
+            .filter(|b| !batches.iter().any(|c| c.header == b.header))
+            .map(|b| batch_name(&b.header))
+            .collect();
+        Ok((RecordSet { batches }, extra))
+    }
+
+    /// A sentence saying where the records are and which build made them.
+    pub fn provenance(&self) -> String {
+        let mut commits: Vec<&str> = self
+            .batches
+            .iter()
+            .map(|b| b.header.commit.as_str())
+            .collect();
+        commits.sort_unstable();
+        commits.dedup();
+        let runs: usize = self.batches.iter().map(|b| b.runs.len()).sum();
+        format!(
+            "Built from the records in {TABLES_RECORDS}/ ({} batches, {runs} runs, one JSON line \
+             each; made by the build of commit {}); `cargo xtask tables --verify N` reruns N of \
+             them and checks these tables against them.",
+            self.batches.len(),
+            commits.join(", ")
+        )
+    }
+
+    /// The batches as record files: (name, gzipped record file).
+    pub fn files(&self) -> Vec<(String, Vec<u8>)> {
+        self.batches
+            .iter()
+            .map(|b| {
+                (
+                    format!("{}.jsonl.gz", batch_name(&b.header)),
+                    ppide_records::gzip(&b.text()),
+                )
+            })
+            .collect()
+    }
+}
+
+/// A batch's name: its file name without the extension.
+pub fn batch_name(h: &ppide_records::Header) -> String {
+    if let Ok(s) = serde_json::from_value::<BenchSetup>(h.setup.clone()) {
+        return s.name();
+    }
+    if let Ok(s) = serde_json::from_value::<crate::crowds::CrossingSetup>(h.setup.clone()) {
+        return format!("{}-{}-{}", s.benchmark, s.planner, s.predictor);
+    }
+    h.kind.clone()
+}
+
+/// The commit of the working tree at `root` (`+dirty` when the code differs from it), as the
+/// CLI's build names its own (crates/cli/build.rs), for records made in-process.
+pub fn git_commit(root: &Path) -> String {
+    let git = |args: &[&str]| {
+        std::process::Command::new("git")
+            .args(args)
+            .current_dir(root)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    let dirty = git(&[
+        "status",
+        "--porcelain",
+        "--untracked-files=no",
+        "--",
+        ":/crates",
+        ":/xtask",
+        ":/Cargo.toml",
+        ":/Cargo.lock",
+    ]);
+    match (git(&["rev-parse", "HEAD"]), dirty) {
+        (Some(c), Some(d)) if !d.is_empty() => format!("{c}+dirty"),
+        (Some(c), _) => c,
+        (None, _) => "unknown".to_string(),
+    }
+}
+
+/// Replaces the record files in `dir` (relative to `root`) with the set's.
+pub fn write_set(root: &Path, dir: &str, set: &RecordSet) -> Result<(), String> {
+    let path = root.join(dir);
+    std::fs::create_dir_all(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let files = set.files();
+    for old in record_files(&path)? {
+        let name = old.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if !files.iter().any(|(f, _)| f == name) {
+            std::fs::remove_file(&old).map_err(|e| format!("{}: {e}", old.display()))?;
+        }
+    }
+    for (name, bytes) in &files {
+        std::fs::write(path.join(name), bytes).map_err(|e| format!("{name}: {e}"))?;
+    }
+    eprintln!("wrote {dir}/: {} record files", files.len());
+    Ok(())
+}
+
+/// The scale the committed records were made at (`scale.json` beside them).
+pub fn committed_scale(root: &Path) -> Result<Scale, String> {
+    let path = root.join(TABLES_RECORDS).join("scale.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Replaces the committed records with these (and their scale); files of other batches go.
+pub fn write_committed(root: &Path, set: &RecordSet, scale: Scale) -> Result<(), String> {
+    write_set(root, TABLES_RECORDS, set)?;
+    let scale = serde_json::to_string(&scale).unwrap_or_default() + "\n";
+    let path = root.join(TABLES_RECORDS).join("scale.json");
+    std::fs::write(&path, scale).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// One shard to make: its `ppide bench` arguments and its output file.
+pub struct ShardJob {
+    /// The arguments after `ppide`.
+    pub args: Vec<String>,
+    /// Where its records go.
+    pub out: PathBuf,
+}
+
+/// Every batch split into (at most) `shards` shards, each writing into `dir`.
+pub fn plan(setups: &[BenchSetup], shards: u64, dir: &Path) -> Vec<ShardJob> {
+    let mut jobs = Vec::new();
+    for s in setups {
+        let n = shards.clamp(1, s.sims.max(1));
+        for k in 1..=n {
+            let out = dir.join(format!("{}.{k}-of-{n}.jsonl", s.name()));
+            let mut args = vec!["bench".to_string()];
+            args.extend(s.args());
+            args.extend([
+                "--shard".to_string(),
+                format!("{k}/{n}"),
+                "--out".to_string(),
+                out.display().to_string(),
+            ]);
+            jobs.push(ShardJob { args, out });
+        }
+    }
+    jobs
+}
+
+/// A word for a shell command line, quoted when it needs to be.
+pub fn shell_word(w: &str) -> String {
+    let plain = w
+        .chars()
+        .all(|c| c.is_ascii_alphanumeric() || "-_./,:=+@%".contains(c));
+    if plain && !w.is_empty() {
+        w.to_string()
+    } else {
+        format!("'{}'", w.replace('\'', "'\\''"))
+    }
+}
+
+/// Builds the release `ppide` and returns its path.
+pub fn release_binary(root: &Path) -> Result<PathBuf, String> {
+    let status = std::process::Command::new(env!("CARGO"))
+        .args(["build", "--release", "--quiet", "-p", "ppide-cli"])
+        .current_dir(root)
+        .status()
+        .map_err(|e| format!("cargo: {e}"))?;
+    if !status.success() {
+        return Err("cargo build --release -p ppide-cli failed".to_string());
+    }
+    let target =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+    Ok(target.join("release").join("ppide"))
+}
+
+/// Runs the jobs whose output file does not exist yet, one after the other (each uses every
+/// core); so rerunning resumes after a failure.
+pub fn run_missing(bin: &Path, jobs: &[ShardJob], progress: &dyn Fn(&str)) -> Result<(), String> {
+    let todo: Vec<&ShardJob> = jobs.iter().filter(|j| !j.out.exists()).collect();
+    progress(&format!(
+        "{} of {} shards to make ({} already there)",
+        todo.len(),
+        jobs.len(),
+        jobs.len() - todo.len()
+    ));
+    for (k, job) in todo.iter().enumerate() {
+        if let Some(dir) = job.out.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        let clock = std::time::Instant::now();
+        let out = std::process::Command::new(bin)
+            .args(&job.args)
+            .output()
+            .map_err(|e| format!("{}: {e}", bin.display()))?;
+        if !out.status.success() {
+            return Err(format!(
+                "ppide {} failed: {}",
+                job.args.join(" "),
+                String::from_utf8_lossy(&out.stderr).trim()
+            ));
+        }
+        progress(&format!(
+            "[{}/{}] {}: {:.1} s",
+            k + 1,
+            todo.len(),
+            job.out.display(),
+            clock.elapsed().as_secs_f64()
+        ));
+    }
+    Ok(())
+}

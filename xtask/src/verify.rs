@@ -1,0 +1,120 @@
+//! `cargo xtask tables --verify N`: N runs chosen at random (from a printed seed) among the
+//! committed records, rerun alone, must reproduce their records in every outcome field.
+
+use crate::records::RecordSet;
+use ppide_records::{BenchSetup, Record, Records, outcome_fields};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde_json::{Map, Value};
+use std::path::Path;
+
+/// N distinct runs of the set, drawn from `seed`: (batch, run) indices, in draw order.
+pub fn choose(set: &RecordSet, n: usize, seed: u64) -> Vec<(usize, usize)> {
+    let all: Vec<(usize, usize)> = set
+        .batches
+        .iter()
+        .enumerate()
+        .flat_map(|(b, r)| (0..r.runs.len()).map(move |k| (b, k)))
+        .collect();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rand::seq::index::sample(&mut rng, all.len(), n.min(all.len()))
+        .into_iter()
+        .map(|k| all[k])
+        .collect()
+}
+
+/// The fields in which two lines' outcomes differ, as "field: rerun A, record B".
+pub fn differences(rerun: &Map<String, Value>, record: &Map<String, Value>) -> Vec<String> {
+    let (a, b) = (outcome_fields(rerun), outcome_fields(record));
+    let mut keys: Vec<&String> = a.keys().chain(b.keys()).collect();
+    keys.sort();
+    keys.dedup();
+    keys.into_iter()
+        .filter(|k| a.get(*k) != b.get(*k))
+        .map(|k| {
+            let show =
+                |m: &Map<String, Value>| m.get(k).map_or("absent".to_string(), Value::to_string);
+            format!("`{k}`: rerun {}, record {}", show(&a), show(&b))
+        })
+        .collect()
+}
+
+/// The `ppide bench` arguments that make this one run alone: its scene's seed, its planner.
+pub fn alone(setup: &BenchSetup, run: &Record) -> Vec<String> {
+    let mut one = setup.clone();
+    one.seed = run.key;
+    one.sims = 1;
+    one.planners = vec![run.planner.clone()];
+    let mut args = vec!["bench".to_string()];
+    args.extend(one.args());
+    args.push("--jsonl".to_string());
+    args
+}
+
+/// Reruns one run of a `ppide bench` batch with the binary; an error says what differs.
+pub fn rerun(bin: &Path, batch: &Records, run: &Record) -> Result<(), String> {
+    let setup: BenchSetup =
+        serde_json::from_value(batch.header.setup.clone()).map_err(|e| format!("setup: {e}"))?;
+    let args = alone(&setup, run);
+    let out = std::process::Command::new(bin)
+        .args(&args)
+        .output()
+        .map_err(|e| format!("{}: {e}", bin.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "ppide {} failed: {}",
+            args.join(" "),
+            String::from_utf8_lossy(&out.stderr).trim()
+        ));
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    let line = text.lines().nth(1).ok_or("no run line")?;
+    let again = Record::parse(line, "seed")?;
+    let diff = differences(&again.fields, &run.fields);
+    if diff.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "`ppide {}` does not reproduce its record: {}",
+            args.join(" "),
+            diff.join("; ")
+        ))
+    }
+}
+
+/// Reruns the chosen runs; every mismatch, named by batch, planner and seed.
+pub fn verify(
+    bin: &Path,
+    set: &RecordSet,
+    chosen: &[(usize, usize)],
+    progress: &dyn Fn(&str),
+) -> Vec<String> {
+    let mut failures = Vec::new();
+    for (k, &(b, r)) in chosen.iter().enumerate() {
+        let batch = &set.batches[b];
+        let run = &batch.runs[r];
+        let name = crate::records::batch_name(&batch.header);
+        let clock = std::time::Instant::now();
+        let result = match batch.header.kind.as_str() {
+            "crossings" => crate::crowds::rerun(batch, run),
+            _ => rerun(bin, batch, run),
+        };
+        progress(&format!(
+            "[{}/{}] {name}: {} seed {}: {} ({:.1} s)",
+            k + 1,
+            chosen.len(),
+            run.planner,
+            run.key,
+            if result.is_ok() {
+                "reproduced"
+            } else {
+                "DIFFERS"
+            },
+            clock.elapsed().as_secs_f64()
+        ));
+        if let Err(e) = result {
+            failures.push(format!("{name}: {} seed {}: {e}", run.planner, run.key));
+        }
+    }
+    failures
+}
