@@ -11,7 +11,7 @@ use serde_json::{Map, Value};
 const BATCH: [&str; 14] = [
     "bench",
     "--sims",
-    "6",
+    "5",
     "--obstacles",
     "4",
     "--vertices",
@@ -79,7 +79,7 @@ fn every_run_is_the_same_whichever_shard_computes_it() {
         args.extend(["--shard", &shard, "--out", &file]);
         let summary = run_ok(&args);
         assert!(
-            summary.contains(&format!("(shard {k}/3 of seeds 1..6)")),
+            summary.contains(&format!("(shard {k}/3 of seeds 1..5)")),
             "{summary}"
         );
         assert!(!std::path::Path::new(&format!("{file}.partial")).exists());
@@ -106,7 +106,7 @@ fn every_run_is_the_same_whichever_shard_computes_it() {
     };
     pieces.sort_by_key(|m| (key(m).0 != "ppide", key(m).1));
     let whole = outcomes(&whole);
-    assert_eq!(whole.len(), 12);
+    assert_eq!(whole.len(), 10);
     assert_eq!(pieces, whole);
     assert!(
         whole

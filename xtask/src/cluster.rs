@@ -4,7 +4,7 @@
 //! records checked against a single run's, a failed shard resumed, and everything it started
 //! stopped again.
 
-use crate::records::{ShardJob, plan, release_binary};
+use crate::records::{ShardJob, plan, ppide_binary};
 use ppide_records::{BenchSetup, merge, outcome_fields};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -208,7 +208,7 @@ fn table_rows(bin: &Path, files: &[&Path]) -> Result<String, String> {
 /// The whole test; the daemons are stopped whatever happens.
 pub fn cluster_test(root: &Path, progress: &dyn Fn(&str)) -> Result<(), String> {
     let clock = Instant::now();
-    let bin = release_binary(root)?;
+    let bin = ppide_binary(root)?;
     let work = root.join(WORK_DIR);
     let _ = std::fs::remove_dir_all(&work);
     std::fs::create_dir_all(&work).map_err(|e| format!("{}: {e}", work.display()))?;

@@ -26,6 +26,22 @@ pub const REPLAY_PATH: &str = "docs/images/pedestrians-crossing.html";
 /// Where the crossings' records are kept, relative to the workspace root.
 pub const CROSSINGS_RECORDS: &str = "data/records/crossings";
 
+/// Marks the start of the crossings in docs/pedestrians.md.
+pub const CROSSINGS_BEGIN: &str = "<!-- crossings: begin (built from data/records/crossings/, which `cargo xtask pedestrians` rewrites; checked against them) -->";
+/// Marks its end.
+pub const CROSSINGS_END: &str = "<!-- crossings: end -->";
+
+/// The crossings section of an existing file (empty if it has none).
+pub fn section_of(file: &str) -> String {
+    crate::pedestrians::between(file, CROSSINGS_BEGIN, CROSSINGS_END)
+}
+
+/// The crossings section, from the committed records.
+pub fn committed_markdown() -> Result<String, String> {
+    let dir = crate::workspace_root().join(CROSSINGS_RECORDS);
+    markdown(&RecordSet::load(&dir)?)
+}
+
 /// The predictors the crossings are run with (and the oracle).
 const FORECASTS: [Option<PredictorKind>; 4] = [
     None,

@@ -96,29 +96,29 @@ enum Task {
 /// What `cargo xtask tables` does: by default, make every batch's shards that are not made
 /// yet (in target/records/tables, resumable), then as `--from` that directory.
 #[derive(Args)]
-#[group(id = "what", multiple = false)]
+#[command(group(clap::ArgGroup::new("mode").multiple(false)))]
 struct TablesArgs {
     /// Rewrite docs/tables.md from the fast sections and the committed records (no runs).
-    #[arg(long)]
+    #[arg(long, group = "mode")]
     quick: bool,
     /// Write nothing; fail when a section or picture is not what the code and the committed
     /// records give (the full section byte for byte).
-    #[arg(long)]
+    #[arg(long, group = "mode")]
     check: bool,
     /// As --check, then rerun N runs chosen at random among the committed records (the seed
     /// printed) and fail unless each reproduces its record in every outcome field.
-    #[arg(long, value_name = "N")]
+    #[arg(long, group = "mode", value_name = "N")]
     verify: Option<usize>,
     /// The seed that chooses --verify's runs (default: a fresh one, printed).
     #[arg(long, requires = "verify")]
     seed: Option<u64>,
     /// Build the full section from the shards in DIR (`ppide bench --out` files of every batch
     /// the tables need, e.g. from a cluster), replacing the committed records with them.
-    #[arg(long, value_name = "DIR")]
+    #[arg(long, group = "mode", value_name = "DIR")]
     from: Option<std::path::PathBuf>,
     /// Print the `ppide bench` command of every shard the full section needs, one a line, each
     /// writing its records into DIR (for GNU parallel, Slurm, any scheduler: docs/cluster.md).
-    #[arg(long, value_name = "DIR")]
+    #[arg(long, group = "mode", value_name = "DIR")]
     plan: Option<std::path::PathBuf>,
     /// Shards per batch (--plan and the default run; at most one per run).
     #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u64).range(1..=10_000))]
@@ -344,9 +344,7 @@ fn static_stats(sims: u64, seed: u64) -> ExitCode {
 }
 
 fn tables(args: &TablesArgs) -> Result<(), String> {
-    use xtask::records::{
-        RecordSet, SHARDS_DIR, TABLES_RECORDS, plan, release_binary, run_missing,
-    };
+    use xtask::records::{RecordSet, SHARDS_DIR, TABLES_RECORDS, plan, ppide_binary, run_missing};
     let root = xtask::workspace_root();
     let scale = args
         .sims
@@ -374,7 +372,7 @@ fn tables(args: &TablesArgs) -> Result<(), String> {
                 "xtask: verifying {n} runs of {TABLES_RECORDS}/ and {}/ chosen from seed {seed} (repeat with --seed {seed})",
                 xtask::crowds::CROSSINGS_RECORDS
             );
-            let bin = release_binary(&root)?;
+            let bin = ppide_binary(&root)?;
             let chosen = xtask::verify::choose(&set, n, seed);
             let failures = xtask::verify::verify(&bin, &set, &chosen, &progress);
             if !failures.is_empty() {
@@ -399,7 +397,7 @@ fn tables(args: &TablesArgs) -> Result<(), String> {
             Some(dir) => dir.clone(),
             None => {
                 let dir = root.join(SHARDS_DIR);
-                let bin = release_binary(&root)?;
+                let bin = ppide_binary(&root)?;
                 let clock = std::time::Instant::now();
                 run_missing(
                     &bin,
@@ -438,7 +436,7 @@ fn check_crossings(root: &std::path::Path) -> Result<xtask::records::RecordSet, 
     use xtask::pedestrians as ped;
     let set = xtask::records::RecordSet::load(&root.join(xtask::crowds::CROSSINGS_RECORDS))?;
     let current = std::fs::read_to_string(root.join(ped::PEDESTRIANS_PATH)).unwrap_or_default();
-    if ped::crossings_of(&current).trim() != xtask::crowds::markdown(&set)?.trim() {
+    if xtask::crowds::section_of(&current).trim() != xtask::crowds::markdown(&set)?.trim() {
         return Err(format!(
             "stale: {}: its crossings are not what {} give: run `cargo xtask pedestrians --quick`",
             ped::PEDESTRIANS_PATH,

@@ -33,10 +33,6 @@ pub const MEDIUM_END: &str = "<!-- AR and RBF: end -->";
 pub const SLOW_BEGIN: &str = "<!-- slow section: begin (BP rows and fit times; rewritten by `cargo xtask pedestrians` only) -->";
 /// Marks its end.
 pub const SLOW_END: &str = "<!-- slow section: end -->";
-/// Marks the start of the crowd crossings, built from their records.
-pub const CROSSINGS_BEGIN: &str = "<!-- crossings: begin (built from data/records/crossings/, which `cargo xtask pedestrians` rewrites; checked against them) -->";
-/// Marks its end.
-pub const CROSSINGS_END: &str = "<!-- crossings: end -->";
 
 /// One benchmark: its recordings cut into windows under both protocols.
 pub struct Benchmark {
@@ -725,6 +721,7 @@ fn fit_times(out: &mut String, all: &[&Row]) {
 
 /// The whole file, given its four parts.
 pub fn assemble(fast: &str, medium: &str, slow: &str, crossings: &str) -> String {
+    use crate::crowds::{CROSSINGS_BEGIN, CROSSINGS_END};
     format!(
         "{}\n\n{MEDIUM_BEGIN}\n\n{}\n{MEDIUM_END}\n\n{SLOW_BEGIN}\n\n{}\n{SLOW_END}\n\n{CROSSINGS_BEGIN}\n\n{}\n{CROSSINGS_END}\n",
         fast.trim_end(),
@@ -734,19 +731,8 @@ pub fn assemble(fast: &str, medium: &str, slow: &str, crossings: &str) -> String
     )
 }
 
-/// The crossings section of an existing file (empty if it has none).
-pub fn crossings_of(file: &str) -> String {
-    between(file, CROSSINGS_BEGIN, CROSSINGS_END)
-}
-
-/// The crossings section, from the committed records.
-pub fn crossings_section() -> Result<String, String> {
-    let dir = crate::workspace_root().join(crate::crowds::CROSSINGS_RECORDS);
-    crate::crowds::markdown(&crate::records::RecordSet::load(&dir)?)
-}
-
 /// The text between two markers of an existing file (empty if it has none).
-fn between(file: &str, begin: &str, end: &str) -> String {
+pub(crate) fn between(file: &str, begin: &str, end: &str) -> String {
     match (file.find(begin), file.find(end)) {
         (Some(a), Some(b)) if a < b => file[a + begin.len()..b].trim().to_string() + "\n",
         _ => String::new(),
@@ -777,7 +763,7 @@ pub fn files_keeping(
     } else {
         medium_section(current)
     };
-    let crossings = crossings_section()?;
+    let crossings = crate::crowds::committed_markdown()?;
     Ok(vec![
         (
             PEDESTRIANS_PATH.to_string(),

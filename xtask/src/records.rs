@@ -224,19 +224,28 @@ pub fn shell_word(w: &str) -> String {
     }
 }
 
-/// Builds the release `ppide` and returns its path.
-pub fn release_binary(root: &Path) -> Result<PathBuf, String> {
+/// Builds `ppide` in the profile xtask itself was built in (release under `cargo xtask`, the
+/// dev profile under `cargo run -p xtask`, where `cargo test` has built it already) and
+/// returns its path.
+pub fn ppide_binary(root: &Path) -> Result<PathBuf, String> {
+    let release = !cfg!(debug_assertions);
+    let mut args = vec!["build", "--quiet", "-p", "ppide-cli"];
+    if release {
+        args.push("--release");
+    }
     let status = std::process::Command::new(env!("CARGO"))
-        .args(["build", "--release", "--quiet", "-p", "ppide-cli"])
+        .args(&args)
         .current_dir(root)
         .status()
         .map_err(|e| format!("cargo: {e}"))?;
     if !status.success() {
-        return Err("cargo build --release -p ppide-cli failed".to_string());
+        return Err(format!("cargo {} failed", args.join(" ")));
     }
     let target =
         std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
-    Ok(target.join("release").join("ppide"))
+    Ok(target
+        .join(if release { "release" } else { "debug" })
+        .join("ppide"))
 }
 
 /// Runs the jobs whose output file does not exist yet, one after the other (each uses every
@@ -274,4 +283,38 @@ pub fn run_missing(bin: &Path, jobs: &[ShardJob], progress: &dyn Fn(&str)) -> Re
         ));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_plan_names_every_shard_and_its_own_file() {
+        let mut a = BenchSetup::new(10, 50, 10);
+        a.predictor = "ar".to_string();
+        let b = BenchSetup::new(10, 50, 3);
+        let jobs = plan(&[a.clone(), b], 4, Path::new("recs"));
+        // Three runs make at most three shards.
+        assert_eq!(jobs.len(), 4 + 3);
+        let line = jobs[1].args.join(" ");
+        assert!(line.starts_with("bench --sims 10 --obstacles 10"), "{line}");
+        assert!(
+            line.ends_with(&format!("--shard 2/4 --out recs/{}.2-of-4.jsonl", a.name())),
+            "{line}"
+        );
+        let mut outs: Vec<&PathBuf> = jobs.iter().map(|j| &j.out).collect();
+        outs.sort();
+        outs.dedup();
+        assert_eq!(outs.len(), jobs.len());
+    }
+
+    #[test]
+    fn shell_words_are_quoted_only_when_they_must_be() {
+        assert_eq!(shell_word("--planner"), "--planner");
+        assert_eq!(shell_word("ppide,astar"), "ppide,astar");
+        assert_eq!(shell_word("my dir/x"), "'my dir/x'");
+        assert_eq!(shell_word("it's"), "'it'\\''s'");
+        assert_eq!(shell_word(""), "''");
+    }
 }

@@ -118,3 +118,84 @@ pub fn verify(
     }
     failures
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    fn fields(v: Value) -> Map<String, Value> {
+        match v {
+            Value::Object(m) => m,
+            _ => Map::new(),
+        }
+    }
+
+    #[test]
+    fn differences_name_outcome_fields_and_exempt_compute_times() {
+        let a = fields(json!({"seed": 3, "collisions": 1, "plan_micros": 10.0, "ratio": 1.25}));
+        let b = fields(json!({"seed": 3, "collisions": 2, "plan_micros": 99.0, "ratio": 1.25}));
+        assert_eq!(differences(&a, &b), ["`collisions`: rerun 1, record 2"]);
+        let c = fields(json!({"seed": 3, "collisions": 1, "plan_micros": 5.0}));
+        assert_eq!(differences(&a, &c), ["`ratio`: rerun 1.25, record absent"]);
+        assert!(differences(&a, &a).is_empty());
+    }
+
+    #[test]
+    fn the_runs_a_seed_chooses_are_distinct_and_the_same_every_time() {
+        let setup = BenchSetup::new(4, 14, 5);
+        let header = ppide_records::Header {
+            records: ppide_records::FORMAT,
+            kind: "bench".into(),
+            key: "seed".into(),
+            setup: serde_json::to_value(&setup).unwrap(),
+            planners: vec!["ppide".into()],
+            commit: "c".into(),
+            shard: ppide_records::Shard::WHOLE,
+            keys: ppide_records::Keys::Range { first: 1, count: 0 },
+        };
+        let set = RecordSet {
+            batches: vec![
+                Records {
+                    header: header.clone(),
+                    runs: Vec::new()
+                };
+                3
+            ],
+        };
+        assert!(choose(&set, 5, 1).is_empty());
+        let mut with_runs = set;
+        let run = Record::from_fields(
+            fields(json!({
+                "seed": 1, "planner": "ppide", "predictor": "bp", "safety": "timed",
+                "radius": 0.0, "margin": 0.1, "sensor_noise": 0.0, "reached": true,
+                "outcome": "reached", "collisions": 0, "collisions_moving": 0,
+                "collisions_waiting": 0, "min_clearance": null, "rounds": 1, "waits": 0,
+                "unsafe_rounds": 0, "swept_fallbacks": 0, "implausible_predictions": 0,
+                "travel_time": 1.0, "length": 1.0, "ratio": 1.0, "optimum_ratio": 1.0,
+                "plan_micros": 1.0, "plan_micros_median": 1.0, "round_micros_median": 1.0,
+                "self_check_failures": 0, "predict_micros": 1.0, "collision_list": []
+            })),
+            "seed",
+        )
+        .unwrap();
+        for b in &mut with_runs.batches {
+            b.runs = vec![run.clone(); 4];
+        }
+        let a = choose(&with_runs, 5, 7);
+        assert_eq!(a, choose(&with_runs, 5, 7));
+        let mut sorted = a.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted.len(), 5);
+        assert_eq!(choose(&with_runs, 50, 7).len(), 12);
+        let args = alone(&setup, &with_runs.batches[0].runs[0]).join(" ");
+        assert!(
+            args.starts_with(
+                "bench --sims 1 --obstacles 4 --vertices 14 --seed 1 --planner ppide "
+            ),
+            "{args}"
+        );
+        assert!(args.ends_with(" --jsonl"), "{args}");
+    }
+}
