@@ -77,7 +77,15 @@ fn every_run_is_the_same_whichever_shard_computes_it() {
         let shard = format!("{k}/3");
         let mut args = BATCH.to_vec();
         args.extend(["--shard", &shard, "--out", &file]);
-        let summary = run_ok(&args);
+        // One shard on one thread: how many threads share a batch must not matter either.
+        let threads = if k == 2 { "1" } else { "0" };
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_ppide"))
+            .args(&args)
+            .env("RAYON_NUM_THREADS", threads)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        let summary = stdout(&o);
         assert!(
             summary.contains(&format!("(shard {k}/3 of seeds 1..5)")),
             "{summary}"

@@ -15,13 +15,15 @@
 //! - `cargo xtask cluster-test`: a single-node Slurm (munge, slurmctld, slurmd on localhost, as
 //!   root) runs scripts/slurm/table3.sbatch as an array over a small batch's shards; the
 //!   merged records must equal a single run's; a removed shard is resumed; then it stops.
-//! - `cargo xtask pedestrians [--quick | --check]`: regenerate docs/pedestrians.md and
-//!   docs/images/pedestrians-scene.svg (our predictors on the ETH/UCY pedestrians beside the
-//!   published results; a few minutes, for the BP rows); `--quick` regenerates every predictor
-//!   but BP (seconds) and the picture and keeps the slow section (BP rows and fit times);
-//!   `--check` fails when those are stale (fit times are measured, so never checked).
-//!   `cargo test` checks the kinematic baselines and the picture only (AR and RBF are slow in a
-//!   debug build).
+//! - `cargo xtask pedestrians [--quick | --check | --crossings]`: regenerate docs/pedestrians.md
+//!   and docs/images/pedestrians-scene.svg (our predictors on the ETH/UCY pedestrians beside the
+//!   published results, and robot crossings of the crowds; a few minutes, for the BP rows);
+//!   `--quick` regenerates every predictor but BP (seconds) and the picture, keeps the slow
+//!   section (BP rows and fit times) and builds the crossings from their records in
+//!   data/records/crossings/; `--crossings` reruns the crossings (their records too), then as
+//!   `--quick`; `--check` fails when those are stale (fit times are measured, so never checked).
+//!   `cargo test` checks the kinematic baselines, the crossings against their records and the
+//!   picture (AR and RBF are slow in a debug build).
 //! - `cargo xtask browser-test`: open the default replay in headless Chromium and check from
 //!   the page that it plays (CI installs Chromium first).
 //! - `cargo xtask proptest [--cases N] [--run-cases M] [--seed S]`: random exploration of every
@@ -126,6 +128,9 @@ struct TablesArgs {
     /// At most this many runs per batch (a preview of the full tables, or a test).
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     sims: Option<u64>,
+    /// With --plan: only the shards whose output file does not exist yet (a resume).
+    #[arg(long, requires = "plan")]
+    missing: bool,
     /// The binary --plan's commands call.
     #[arg(long, default_value = "ppide", requires = "plan")]
     bin: String,
@@ -141,12 +146,16 @@ struct Mode {
     /// Write nothing; fail when the fast sections or the pictures are stale.
     #[arg(long)]
     check: bool,
+    /// Rerun the crowd crossings only (their records in data/records/crossings/ and their
+    /// section), then as --quick.
+    #[arg(long)]
+    crossings: bool,
 }
 
 impl Mode {
     /// (check, quick): a check regenerates only what is quick.
     fn flags(&self) -> (bool, bool) {
-        (self.check, self.quick || self.check)
+        (self.check, self.quick || self.check || self.crossings)
     }
 }
 
@@ -159,7 +168,16 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Task::Pedestrians(mode) => pedestrians(mode.flags()),
+        Task::Pedestrians(mode) => {
+            if mode.crossings {
+                let root = xtask::workspace_root();
+                if let Err(e) = crossings(&root, &|m| eprintln!("xtask: {m}")) {
+                    eprintln!("xtask: {e}");
+                    return ExitCode::FAILURE;
+                }
+            }
+            pedestrians(mode.flags())
+        }
         Task::BrowserTest => match xtask::browser::run() {
             Ok(msg) => {
                 eprintln!("xtask: browser test passed: {msg}");
@@ -351,7 +369,11 @@ fn tables(args: &TablesArgs) -> Result<(), String> {
         .map_or(xtask::table3::FULL, xtask::table3::Scale::at_most);
     let progress = |msg: &str| eprintln!("xtask: {msg}");
     if let Some(dir) = &args.plan {
-        for job in plan(&xtask::table3::batches(scale), args.shards, dir) {
+        let jobs = plan(&xtask::table3::batches(scale), args.shards, dir);
+        for job in jobs
+            .into_iter()
+            .filter(|j| !(args.missing && j.out.exists()))
+        {
             let words: Vec<String> = std::iter::once(args.bin.clone())
                 .chain(job.args)
                 .map(|w| xtask::records::shell_word(&w))
