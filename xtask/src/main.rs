@@ -175,8 +175,8 @@ fn main() -> ExitCode {
                     eprintln!("xtask: {e}");
                     return ExitCode::FAILURE;
                 }
-                let replay = xtask::crowds::replay()
-                    .map(|r| (xtask::crowds::REPLAY_PATH.to_string(), r));
+                let replay =
+                    xtask::crowds::replay().map(|r| (xtask::crowds::REPLAY_PATH.to_string(), r));
                 if write_files(&root, &Vec::from_iter(replay)) != ExitCode::SUCCESS {
                     return ExitCode::FAILURE;
                 }
