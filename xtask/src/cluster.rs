@@ -44,6 +44,18 @@ impl Drop for Daemons {
         if let Some(pidfile) = &self.munged_pid {
             if let Ok(pid) = std::fs::read_to_string(pidfile) {
                 let _ = Command::new("kill").arg(pid.trim()).status();
+                // munged is not our child: wait (a little) until it has gone.
+                let gone = || {
+                    !Command::new("kill")
+                        .args(["-0", pid.trim()])
+                        .stderr(Stdio::null())
+                        .status()
+                        .is_ok_and(|s| s.success())
+                };
+                let clock = Instant::now();
+                while !gone() && clock.elapsed() < Duration::from_secs(5) {
+                    std::thread::sleep(Duration::from_millis(100));
+                }
             }
         }
     }
