@@ -151,11 +151,12 @@ pub fn runs_here(command: &str) -> bool {
 /// Whether a command is one the light check leaves out: a dynamic run (`simulate`, `bench`,
 /// `replay`) or a network predictor's evaluation (`evaluate --predictor bp` or `rbf`), which a
 /// debug build takes minutes for. None of them writes a file another documented command
-/// reads but `simulate --trace` for `replay`, which goes with it.
+/// reads but `simulate --trace` for `replay` and `bench --out` for `summarize`, which go with
+/// them.
 pub fn heavy(command: &str) -> bool {
     let words: Vec<&str> = command.split_whitespace().collect();
     match words.get(1) {
-        Some(&("simulate" | "bench" | "replay")) => true,
+        Some(&("simulate" | "bench" | "replay" | "summarize")) => true,
         Some(&"evaluate") => words
             .windows(2)
             .any(|w| w[0] == "--predictor" && matches!(w[1], "bp" | "rbf")),

@@ -719,18 +719,20 @@ fn fit_times(out: &mut String, all: &[&Row]) {
     }
 }
 
-/// The whole file, given its three parts.
-pub fn assemble(fast: &str, medium: &str, slow: &str) -> String {
+/// The whole file, given its four parts.
+pub fn assemble(fast: &str, medium: &str, slow: &str, crossings: &str) -> String {
+    use crate::crowds::{CROSSINGS_BEGIN, CROSSINGS_END};
     format!(
-        "{}\n\n{MEDIUM_BEGIN}\n\n{}\n{MEDIUM_END}\n\n{SLOW_BEGIN}\n\n{}\n{SLOW_END}\n",
+        "{}\n\n{MEDIUM_BEGIN}\n\n{}\n{MEDIUM_END}\n\n{SLOW_BEGIN}\n\n{}\n{SLOW_END}\n\n{CROSSINGS_BEGIN}\n\n{}\n{CROSSINGS_END}\n",
         fast.trim_end(),
         medium.trim_end(),
-        slow.trim_end()
+        slow.trim_end(),
+        crossings.trim_end()
     )
 }
 
 /// The text between two markers of an existing file (empty if it has none).
-fn between(file: &str, begin: &str, end: &str) -> String {
+pub(crate) fn between(file: &str, begin: &str, end: &str) -> String {
     match (file.find(begin), file.find(end)) {
         (Some(a), Some(b)) if a < b => file[a + begin.len()..b].trim().to_string() + "\n",
         _ => String::new(),
@@ -747,39 +749,28 @@ pub fn slow_section(file: &str) -> String {
     between(file, SLOW_BEGIN, SLOW_END)
 }
 
-/// Where the crossings section (`crate::crowds::markdown`) starts, at the end of the slow section.
-pub const CROSSINGS_HEADING: &str = "## Navigation among the recorded crowds";
-
-/// The file with the crossings section of its slow section replaced by `crossings`, the rest
-/// kept (`cargo xtask pedestrians --crossings`); `None` if the file has no crossings section.
-pub fn with_crossings(current: &str, crossings: &str) -> Option<String> {
-    let begin = current.find(CROSSINGS_HEADING)?;
-    let end = current.find(SLOW_END).filter(|&e| e > begin)?;
-    Some(format!(
-        "{}{}\n{}",
-        &current[..begin],
-        crossings.trim_end(),
-        &current[end..]
-    ))
-}
-
-/// The files with the fast part (and, with `medium`, the AR and RBF section) regenerated and
-/// the rest kept from `current`, and the picture: what `--quick` writes and `--check` expects
+/// The files with the fast part (and, with `medium`, the AR and RBF section) regenerated, the
+/// crossings built from their records, and the rest kept from `current`, and the picture: what `--quick` writes and `--check` expects
 /// (`medium`), and what `cargo test` expects (not `medium`).
-pub fn files_keeping(data: &[Benchmark], current: &str, medium: bool) -> crate::Files {
+pub fn files_keeping(
+    data: &[Benchmark],
+    current: &str,
+    medium: bool,
+) -> Result<crate::Files, String> {
     let (fast, _) = fast_markdown(data, &|_| {});
     let medium = if medium {
         medium_markdown(data, &|_| {}).0
     } else {
         medium_section(current)
     };
-    vec![
+    let crossings = crate::crowds::committed_markdown()?;
+    Ok(vec![
         (
             PEDESTRIANS_PATH.to_string(),
-            assemble(&fast, &medium, &slow_section(current)),
+            assemble(&fast, &medium, &slow_section(current), &crossings),
         ),
         (PICTURE_PATH.to_string(), picture(data)),
-    ]
+    ])
 }
 
 /// The methods the picture shows, in its colours' order.

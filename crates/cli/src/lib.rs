@@ -46,6 +46,7 @@ pub mod evaluate;
 pub mod import;
 pub mod plan;
 pub mod predict;
+pub mod summarize;
 
 use clap::{Parser, Subcommand};
 use std::ffi::OsString;
@@ -90,6 +91,9 @@ enum Command {
     /// Draw a saved trace (from `simulate --trace`) as an HTML replay and/or an SVG strip.
     #[command(allow_negative_numbers = true)]
     Replay(dynamic::ReplayArgs),
+    /// Merge the records of `ppide bench` (shards in any order) and summarise them as `bench`
+    /// does, or as Table 3 rows (`--markdown`).
+    Summarize(summarize::SummarizeArgs),
 }
 
 /// An error for the user: one line, and the exit code it maps to.
@@ -243,6 +247,7 @@ pub fn main() -> ExitCode {
         Some(Command::Simulate(args)) => dynamic::simulate(&args),
         Some(Command::Bench(args)) => dynamic::bench(&args),
         Some(Command::Replay(args)) => dynamic::replay(&args),
+        Some(Command::Summarize(args)) => summarize::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

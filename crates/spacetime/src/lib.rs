@@ -55,7 +55,7 @@ mod batch;
 mod controller;
 mod trajectory;
 
-pub use batch::{Comparison, SeededReference, Yardstick, compare, reference_batch};
+pub use batch::{Comparison, SeededReference, Yardstick, compare, compare_with, reference_batch};
 pub use controller::{Reference, ReferenceRun, reference_run, reference_run_with};
 pub use ppide_sipp::Moves;
 
