@@ -640,28 +640,9 @@ fn key2(p: DVec2, q: DVec2) -> [u64; 4] {
     [p.x.to_bits(), p.y.to_bits(), q.x.to_bits(), q.y.to_bits()]
 }
 
-/// A multiplicative hash for the memo's keys (the default SipHash costs more than many of the
-/// answers it would cache; these keys are not attacker-chosen within one plan).
-type Fx = std::hash::BuildHasherDefault<FxHasher>;
-
-#[derive(Default)]
-struct FxHasher(u64);
-
-impl std::hash::Hasher for FxHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        for chunk in bytes.chunks(8) {
-            let mut b = [0u8; 8];
-            b[..chunk.len()].copy_from_slice(chunk);
-            self.write_u64(u64::from_le_bytes(b));
-        }
-    }
-    fn write_u64(&mut self, x: u64) {
-        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-    }
-}
+/// The memo's hasher: Fx (the default SipHash costs more than many of the answers it would
+/// cache; these keys are not attacker-chosen within one plan).
+type Fx = rustc_hash::FxBuildHasher;
 
 /// The contacts at one point, stored inline.
 type ContactList = SmallVec<[Contact; 8]>;
