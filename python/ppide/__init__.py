@@ -59,7 +59,7 @@ def plan(scenario, planner="paper", smooth=False, **options):
     return json.loads(line)
 
 
-def simulate(scenario, planner="ppide", predictor="bp", safety="timed", trace=False, **options):
+def simulate(scenario, planner="ppide", predictor="bp", safety="receding", trace=False, **options):
     """Runs a dynamic scenario round by round, as ``ppide simulate``.
 
     Returns the run's report as a dict (the JSON line ``ppide simulate`` prints), with the key
