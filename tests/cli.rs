@@ -339,6 +339,7 @@ fn simulate_a_generated_dynamic_scene_with_a_trace() {
         "optimum_ratio",
         "min_clearance",
         "round_micros_median",
+        "round_micros_max",
     ] {
         assert!(!r[key].is_null(), "{key} missing in {r}");
     }
@@ -358,6 +359,7 @@ fn simulate_a_generated_dynamic_scene_with_a_trace() {
         "plan_micros",
         "plan_micros_median",
         "round_micros_median",
+        "round_micros_max",
         "predict_micros",
     ] {
         a[k] = serde_json::Value::Null;

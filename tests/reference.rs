@@ -63,7 +63,12 @@ fn simulate_spacetime_reaches_without_collision_and_traces_its_motion() {
     )));
     let mut a = r.clone();
     let mut b = again;
-    for k in ["plan_micros", "plan_micros_median", "round_micros_median"] {
+    for k in [
+        "plan_micros",
+        "plan_micros_median",
+        "round_micros_median",
+        "round_micros_max",
+    ] {
         a[k] = serde_json::Value::Null;
         b[k] = serde_json::Value::Null;
     }

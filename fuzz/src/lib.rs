@@ -292,6 +292,7 @@ fn check_report(report: &RunReport, name: &str) {
         ("ratio", report.ratio),
         ("plan_micros_median", report.plan_micros_median),
         ("round_micros_median", report.round_micros_median),
+        ("round_micros_max", report.round_micros_max),
     ] {
         assert!(x.is_none_or(f64::is_finite), "{name}: {field} {x:?}");
     }
@@ -351,13 +352,14 @@ fn reference(problem: &DynamicProblem) {
 /// Fails on a `null` anywhere but in the fields that are optional (checked on the values by
 /// [`check_report`] and [`simulate`]), which is how serde_json writes NaN and infinity.
 fn assert_finite(value: &Value, what: &str) {
-    const OPTIONAL: [&str; 7] = [
+    const OPTIONAL: [&str; 8] = [
         "optimum_ratio",
         "regions",
         "min_clearance",
         "ratio",
         "plan_micros_median",
         "round_micros_median",
+        "round_micros_max",
         "predicted_poses",
     ];
     fn walk(v: &Value, key: &str, at: &mut Vec<String>, what: &str) {

@@ -24,6 +24,7 @@ TIMES = {
     "plan_micros",
     "plan_micros_median",
     "round_micros_median",
+    "round_micros_max",
     "predict_micros",
     "micros_per_window",
 }

@@ -113,6 +113,7 @@ fn empty_report(problem: &DynamicProblem, c: &dyn Controller) -> RunReport {
         plan_micros: 0.0,
         plan_micros_median: None,
         round_micros_median: None,
+        round_micros_max: None,
         self_check_failures: 0,
         predict_micros: 0.0,
         collision_list: Vec::new(),
@@ -166,6 +167,7 @@ impl Tally {
         self.round_times.sort_by(f64::total_cmp);
         r.plan_micros_median = median(&self.plan_times);
         r.round_micros_median = median(&self.round_times);
+        r.round_micros_max = self.round_times.last().copied();
         self.report
     }
 }

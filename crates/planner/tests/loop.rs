@@ -109,6 +109,7 @@ fn without_times(mut r: RunReport) -> RunReport {
     r.plan_micros = 0.0;
     r.plan_micros_median = None;
     r.round_micros_median = None;
+    r.round_micros_max = None;
     r.predict_micros = 0.0;
     r
 }

@@ -12,10 +12,11 @@ pub const FORMAT: u32 = 1;
 /// The fields of a run line that are measured compute times: they differ between two runs of
 /// the same scene and are exempt when runs are compared. Every other field is an outcome and
 /// must be identical whichever shard, machine or run computes it.
-pub const TIMING_FIELDS: [&str; 5] = [
+pub const TIMING_FIELDS: [&str; 6] = [
     "plan_micros",
     "plan_micros_median",
     "round_micros_median",
+    "round_micros_max",
     "predict_micros",
     "reference_micros",
 ];

@@ -313,6 +313,10 @@ pub struct RunReport {
     /// Median compute time per round of planning plus choosing the motion (the safety check),
     /// µs (`None` when no round was played).
     pub round_micros_median: Option<f64>,
+    /// The slowest round's planning plus choosing the motion, µs (`None` when no round was
+    /// played; records made before this field existed read as `None`).
+    #[serde(default)]
+    pub round_micros_max: Option<f64>,
     /// Rounds whose static plan failed the planner's own exact check, so that the exact
     /// optimum was used instead (`ppide_search::Plan::self_check_failed`): a planner bug,
     /// counted apart from its legitimate fallbacks; it should stay 0.
