@@ -81,11 +81,20 @@ impl Row {
             noise,
         }
     }
+
+    const fn receding(kind: Option<PredictorKind>, radius: f64, noise: f64) -> Row {
+        Row {
+            kind,
+            safety: Safety::Receding,
+            radius,
+            noise,
+        }
+    }
 }
 
-/// Table 3's rows: the paper's modes, then every predictor timed at radius 0 and 0.5, and AR
-/// with sensing noise.
-const ROWS: [Row; 11] = [
+/// Table 3's rows: the paper's modes, then every predictor in the timed and the receding (default)
+/// mode at radius 0 and 0.5, and AR with sensing noise.
+const ROWS: [Row; 18] = [
     Row::paper(Some(PredictorKind::Bp), Safety::Snapshot),
     Row::paper(Some(PredictorKind::Bp), Safety::Swept),
     Row::paper(Some(PredictorKind::Ar), Safety::Snapshot),
@@ -97,12 +106,20 @@ const ROWS: [Row; 11] = [
     Row::timed(Some(PredictorKind::Ar), 0.5, 0.0),
     Row::timed(Some(PredictorKind::Bp), 0.5, 0.0),
     Row::timed(Some(PredictorKind::Ar), 0.0, 0.05),
+    Row::receding(None, 0.0, 0.0),
+    Row::receding(Some(PredictorKind::Ar), 0.0, 0.0),
+    Row::receding(Some(PredictorKind::Bp), 0.0, 0.0),
+    Row::receding(None, 0.5, 0.0),
+    Row::receding(Some(PredictorKind::Ar), 0.5, 0.0),
+    Row::receding(Some(PredictorKind::Bp), 0.5, 0.0),
+    Row::receding(Some(PredictorKind::Ar), 0.0, 0.05),
 ];
 
 /// The smoke version's rows.
-const SMOKE_ROWS: [Row; 3] = [
+const SMOKE_ROWS: [Row; 4] = [
     Row::paper(Some(PredictorKind::Ar), Safety::Swept),
     Row::timed(Some(PredictorKind::Ar), 0.0, 0.0),
+    Row::receding(Some(PredictorKind::Ar), 0.0, 0.0),
     Row::timed(Some(PredictorKind::Ar), 0.5, 0.0),
 ];
 
@@ -373,7 +390,9 @@ pub fn full_markdown(records: &RecordSet, scale: Scale) -> Result<(String, crate
          machine. R and the travel time are over the runs that reached the goal; R* is the exact optimum's on \
          the t = 0 snapshot of the same runs. The paper's own modes (snapshot: plan against the predicted \
          poses; swept: against the regions swept over two rounds) follow the plan at v0 with a point robot; \
-         timed is our safety layer (docs/dynamic.md), with the default margin of 0.1 m. Min clearance is the \
+         timed checks a finite set of timed motions against the predictions, and receding (the default) \
+         plans the next seconds in space-time among calibrated prediction sets (docs/dynamic.md); both \
+         with the default margin of 0.1 m. Min clearance is the \
          smallest over all runs of a row: negative means some run penetrated an obstacle. The \
          spacetime rows are the space-time reference (docs/reference.md): a planner that knows every \
          obstacle's true motion and finds the earliest collision-free arrival, one row per robot radius, \
@@ -537,7 +556,7 @@ mod tests {
     #[test]
     fn every_batch_has_its_own_file_name() {
         let all = batches(FULL);
-        assert_eq!(all.len(), 2 * (2 + 11) + 3 * 3 * 7 + 2 * 5);
+        assert_eq!(all.len(), 2 * (2 + ROWS.len()) + 3 * 3 * 7 + 2 * 5);
         let mut names: Vec<String> = all.iter().map(BenchSetup::name).collect();
         names.sort();
         names.dedup();
