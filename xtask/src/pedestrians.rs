@@ -12,11 +12,13 @@
 //! faer, whose SIMD path depends on the CPU. A diverging AR or RBF figure (1e100 m) may still
 //! differ by more on another CPU; then `--check` fails there and `--quick` rewrites it.
 
+use ppide_geometry::DVec2;
 use ppide_pedestrians::{
     BENCHMARKS, Evaluation, Input, MAX_BYTES, MAX_LINES, MAX_RECORDINGS, MAX_WINDOWS, Method,
     Protocol, Recording, SOCIAL_GAN, STANDARD, Track, evaluate, parse, predict_track, windows,
 };
 use ppide_predict::{Framing, PredictorKind, Settings};
+use ppide_viz::Frame;
 use std::fmt::Write;
 
 /// Where the results go, relative to the workspace root.
@@ -839,13 +841,19 @@ pub fn picture(data: &[Benchmark]) -> String {
                 .collect()
         })
         .collect();
-    let v = View::fit(
+    // The data's box with half a metre round it, 720 pixels wide.
+    let v = Frame::fit(
         tracks
             .iter()
             .flat_map(|t| t.points.iter())
-            .chain(preds.iter().flatten().flatten()),
+            .chain(preds.iter().flatten().flatten())
+            .map(at),
+        0.5,
+        720.0,
+        10.0,
+        40.0,
     );
-    let (left, top, width, height) = (v.left, v.top, v.width, v.height);
+    let (left, top, width, height) = (v.left, v.top, v.width(), v.height());
     let legend_h = 20.0 * (methods.len() + 2) as f64;
     let total_h = top + height + 30.0 + legend_h;
     let mut out = String::new();
@@ -872,65 +880,20 @@ pub fn picture(data: &[Benchmark]) -> String {
     out
 }
 
-/// The picture's frame: the data's box with a margin, 720 pixels wide.
-struct View {
-    x0: f64,
-    y1: f64,
-    scale: f64,
-    left: f64,
-    top: f64,
-    width: f64,
-    height: f64,
+/// A recorded point as the picture's.
+fn at(p: &[f64; 2]) -> DVec2 {
+    DVec2::new(p[0], p[1])
 }
 
-impl View {
-    fn fit<'a>(points: impl Iterator<Item = &'a [f64; 2]>) -> View {
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for p in points {
-            x0 = x0.min(p[0]);
-            x1 = x1.max(p[0]);
-            y0 = y0.min(p[1]);
-            y1 = y1.max(p[1]);
-        }
-        if x0 > x1 {
-            (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
-        }
-        let margin = 0.5;
-        let (x0, x1, y0, y1) = (x0 - margin, x1 + margin, y0 - margin, y1 + margin);
-        let width = 720.0;
-        let scale = width / (x1 - x0);
-        View {
-            x0,
-            y1,
-            scale,
-            left: 10.0,
-            top: 40.0,
-            width,
-            height: (y1 - y0) * scale,
-        }
-    }
-
-    fn px(&self, x: f64) -> f64 {
-        self.left + (x - self.x0) * self.scale
-    }
-
-    fn py(&self, y: f64) -> f64 {
-        self.top + (self.y1 - y) * self.scale
-    }
-
-    /// SVG points of a polyline.
-    fn poly(&self, pts: &[[f64; 2]]) -> String {
-        pts.iter()
-            .map(|p| format!("{:.1},{:.1}", self.px(p[0]), self.py(p[1])))
-            .collect::<Vec<_>>()
-            .join(" ")
-    }
+/// SVG points of a polyline of recorded points.
+fn poly(v: &Frame, pts: &[[f64; 2]]) -> String {
+    v.pts(&pts.iter().map(at).collect::<Vec<_>>())
 }
 
 /// One pedestrian: the truth, every method's prediction, then the observed frames on top.
 fn draw_track(
     out: &mut String,
-    v: &View,
+    v: &Frame,
     points: &[[f64; 2]],
     preds: &[Vec<[f64; 2]>],
     observed: usize,
@@ -941,7 +904,7 @@ fn draw_track(
     let _ = write!(
         out,
         r##"<polyline points="{}" fill="none" stroke="#000" stroke-width="1.4"/>"##,
-        v.poly(&truth_line)
+        poly(v, &truth_line)
     );
     for (k, pred) in preds.iter().enumerate() {
         let mut line = vec![obs[obs.len() - 1]];
@@ -949,7 +912,7 @@ fn draw_track(
         let _ = write!(
             out,
             r##"<polyline points="{}" fill="none" stroke="{}" stroke-width="2"{}/>"##,
-            v.poly(&line),
+            poly(v, &line),
             ppide_viz::PALETTE[k],
             DASHES[k]
         );
@@ -957,22 +920,22 @@ fn draw_track(
     let _ = write!(
         out,
         r##"<polyline points="{}" fill="none" stroke="#777" stroke-width="1.5"/>"##,
-        v.poly(obs)
+        poly(v, obs)
     );
     for q in obs {
         let _ = write!(
             out,
             r##"<circle cx="{:.1}" cy="{:.1}" r="2.2" fill="#777"/>"##,
-            v.px(q[0]),
-            v.py(q[1])
+            v.x(q[0]),
+            v.y(q[1])
         );
     }
 }
 
 /// The legend below the picture: observed, truth, and each method.
-fn legend(out: &mut String, v: &View, methods: &[Method]) {
+fn legend(out: &mut String, v: &Frame, methods: &[Method]) {
     let left = v.left;
-    let mut ly = v.top + v.height + 24.0;
+    let mut ly = v.top + v.height() + 24.0;
     let mut entry = |out: &mut String, colour: &str, dash: &str, name: &str| {
         let _ = write!(
             out,

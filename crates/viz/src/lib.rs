@@ -33,4 +33,4 @@ mod replay;
 mod svg;
 
 pub use replay::{TraceError, TraceScenario, check_trace, outcome_text, replay_html, strip_svg};
-pub use svg::{DiscRobot, PALETTE, PlannedPath, disc_plan_svg, plan_svg};
+pub use svg::{DiscRobot, Frame, PALETTE, PlannedPath, disc_plan_svg, plan_svg};

@@ -25,17 +25,30 @@ pub(crate) fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// Maps workspace metres to picture pixels, y up.
+/// Maps workspace metres to picture pixels, y up: the frame every picture of ppide draws in.
+///
+/// ```
+/// use ppide_viz::Frame;
+/// use ppide_geometry::DVec2;
+/// let f = Frame::new(DVec2::ZERO, DVec2::splat(10.0), 100.0, 5.0, 5.0);
+/// assert_eq!((f.x(10.0), f.y(10.0)), (105.0, 5.0));
+/// ```
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Frame {
+pub struct Frame {
+    /// The lower left corner drawn, m.
     pub min: DVec2,
+    /// The upper right corner drawn, m.
     pub max: DVec2,
+    /// Pixels per metre.
     pub scale: f64,
+    /// The picture's left edge, px.
     pub left: f64,
+    /// The picture's top edge, px.
     pub top: f64,
 }
 
 impl Frame {
+    /// The box from `min` to `max`, `width_px` wide, its top left corner at (`left`, `top`).
     pub fn new(min: DVec2, max: DVec2, width_px: f64, left: f64, top: f64) -> Frame {
         Frame {
             min,
@@ -45,18 +58,43 @@ impl Frame {
             top,
         }
     }
+    /// The box round `points` with `margin` metres on every side (the unit square when there
+    /// are none), `width_px` wide.
+    pub fn fit(
+        points: impl IntoIterator<Item = DVec2>,
+        margin: f64,
+        width_px: f64,
+        left: f64,
+        top: f64,
+    ) -> Frame {
+        let (min, max) = points.into_iter().fold(
+            (DVec2::splat(f64::MAX), DVec2::splat(f64::MIN)),
+            |(lo, hi), p| (lo.min(p), hi.max(p)),
+        );
+        let (min, max) = if min.x > max.x {
+            (DVec2::ZERO, DVec2::ONE)
+        } else {
+            (min, max)
+        };
+        Frame::new(min - margin, max + margin, width_px, left, top)
+    }
+    /// A workspace x as a pixel column.
     pub fn x(&self, x: f64) -> f64 {
         self.left + (x - self.min.x) * self.scale
     }
+    /// A workspace y as a pixel row (y up).
     pub fn y(&self, y: f64) -> f64 {
         self.top + (self.max.y - y) * self.scale
     }
+    /// The box's width, px.
     pub fn width(&self) -> f64 {
         (self.max.x - self.min.x) * self.scale
     }
+    /// The box's height, px.
     pub fn height(&self) -> f64 {
         (self.max.y - self.min.y) * self.scale
     }
+    /// A polyline's SVG `points`, to 0.01 px.
     pub fn pts(&self, pts: &[DVec2]) -> String {
         let mut s = String::new();
         for (k, p) in pts.iter().enumerate() {
