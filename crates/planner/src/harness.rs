@@ -260,6 +260,18 @@ fn trace_round(
             .as_ref()
             .map(|r| r.iter().map(verts).collect()),
         path: d.record.path.iter().copied().map(arr).collect(),
+        planned: d
+            .record
+            .planned
+            .iter()
+            .map(|(t, p)| [*t, p.x, p.y])
+            .collect(),
+        sets: d
+            .record
+            .sets
+            .iter()
+            .map(|s| s.iter().map(|(p, r)| [p.x, p.y, *r]).collect())
+            .collect(),
         executed: motion
             .samples()
             .iter()

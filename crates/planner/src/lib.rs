@@ -181,6 +181,14 @@ pub struct RoundRecord {
     pub regions: Option<Vec<Obstacle>>,
     /// The path planned this round (empty if none).
     pub path: Vec<DVec2>,
+    /// The receding mode's trajectory planned over its lookahead, `(t, position)` samples
+    /// (empty in the other modes, and when the round fell back to the timed choice).
+    pub planned: Vec<(f64, DVec2)>,
+    /// The receding mode's prediction sets, per obstacle: for each round of lead, the
+    /// predicted reference point and the clearance held beyond radius and margin (the set's
+    /// radius plus the heading's part), m. Empty in the other modes; empty for an absent
+    /// obstacle.
+    pub sets: Vec<Vec<(DVec2, f64)>>,
 }
 
 /// One round's decision.

@@ -162,6 +162,28 @@ impl RoundPlanner {
         }
     }
 
+    /// The prediction sets for the trace: each present obstacle's predicted reference point at
+    /// every round of lead the receding plan looks at, with the clearance held there beyond
+    /// radius and margin.
+    fn sets_drawn(&self, problem: &DynamicProblem, pred: &Predictions) -> Vec<Vec<(DVec2, f64)>> {
+        let leads = self.lead_rounds(problem.round);
+        pred.ahead
+            .iter()
+            .enumerate()
+            .map(|(i, ahead)| {
+                let Some(ahead) = ahead else {
+                    return Vec::new();
+                };
+                let extra = self.errors.extra(i, leads);
+                ahead
+                    .iter()
+                    .zip(&extra)
+                    .map(|(pose, e)| (pose.position, *e))
+                    .collect()
+            })
+            .collect()
+    }
+
     /// How much each obstacle's region in the planning world is grown: in timed mode its need
     /// over the horizon plus [`PLAN_EXTRA`]; in the paper's modes the radius plus margin.
     fn growth(&self, problem: &DynamicProblem) -> Vec<f64> {
@@ -458,6 +480,18 @@ impl Controller for RoundPlanner {
                 regions: (growth.iter().any(|&g| g > 0.0) || self.cfg.safety != Safety::Snapshot)
                     .then(|| world.obstacles().to_vec()),
                 path: plan.as_ref().map(|pl| pl.path.clone()).unwrap_or_default(),
+                planned: match self.cfg.safety {
+                    Safety::Receding => self
+                        .planned
+                        .as_ref()
+                        .map(|m| m.samples().to_vec())
+                        .unwrap_or_default(),
+                    _ => Vec::new(),
+                },
+                sets: match self.cfg.safety {
+                    Safety::Receding => self.sets_drawn(p, &pred),
+                    _ => Vec::new(),
+                },
             },
             hopeless: Self::hopeless(p, plan.as_ref(), t),
             motion,

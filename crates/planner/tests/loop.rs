@@ -148,3 +148,44 @@ fn replanning_does_not_livelock_between_two_routes() {
     assert!(r.reached, "{r:?}");
     assert!(r.travel_time < 60.0, "{}", r.travel_time);
 }
+
+#[test]
+fn a_receding_trace_holds_the_planned_trajectory_and_the_prediction_sets_and_a_timed_one_neither() {
+    let s = generate(&GenParams::new(10, 50, 3).moving(1.5)).unwrap();
+    let p = s.validate_dynamic().unwrap();
+    let n = p.obstacles.len();
+    let (_, trace) = run(&p, &cfg(Which::Ppide, AR, Safety::Receding), true);
+    let trace = trace.expect("traced");
+    let planned: Vec<_> = trace
+        .rounds
+        .iter()
+        .filter(|r| !r.planned.is_empty())
+        .collect();
+    assert!(
+        planned.len() * 2 > trace.rounds.len(),
+        "most rounds plan in space-time: {} of {}",
+        planned.len(),
+        trace.rounds.len()
+    );
+    for r in &planned {
+        // The plan starts where and when the round does and looks past it.
+        assert_eq!(r.planned[0], [r.t, r.robot[0], r.robot[1]]);
+        assert!(r.planned[r.planned.len() - 1][0] > r.t + p.round);
+    }
+    for r in &trace.rounds {
+        assert_eq!(r.sets.len(), n);
+        for (i, s) in r.sets.iter().enumerate() {
+            // A present obstacle has one set per round of lead, growing or level.
+            assert_eq!(s.is_empty(), r.absent.contains(&i));
+            assert!(s.windows(2).all(|w| w[1][2] >= w[0][2]), "{s:?}");
+        }
+    }
+    let (_, timed) = run(&p, &cfg(Which::Ppide, AR, Safety::Timed), true);
+    assert!(
+        timed
+            .expect("traced")
+            .rounds
+            .iter()
+            .all(|r| r.planned.is_empty() && r.sets.is_empty())
+    );
+}

@@ -87,6 +87,8 @@ impl Controller for Reference {
                     .collect(),
                 regions: None,
                 path,
+                planned: Vec::new(),
+                sets: Vec::new(),
             },
             hopeless: self.outcome.is_err(),
             plan_micros: micros,

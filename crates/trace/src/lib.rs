@@ -349,6 +349,15 @@ pub struct TraceRound {
     pub regions: Option<Vec<Vec<[f64; 2]>>>,
     /// The path planned this round (empty when there was none).
     pub path: Vec<[f64; 2]>,
+    /// The receding mode's trajectory planned over its lookahead: `[t, x, y]` samples, linear
+    /// between (absent in the other modes, and when the round fell back to the timed choice).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub planned: Vec<[f64; 3]>,
+    /// The receding mode's prediction sets, per obstacle (empty for an absent one): for each
+    /// round of lead, `[x, y, r]`, the predicted reference point and the clearance held there
+    /// beyond the robot's radius and the margin, m (absent in the other modes).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub sets: Vec<Vec<[f64; 3]>>,
     /// The robot's motion in this round as executed: `[t, x, y]` samples, linear between, from
     /// the round's start to its end (or to the arrival). This is what the judge checks.
     pub executed: Vec<[f64; 3]>,

@@ -2,7 +2,7 @@
 
 use crate::svg::{Frame, PALETTE, axes, esc};
 use ppide_geometry::{DVec2, rigid};
-use ppide_trace::{RunReport, Trace};
+use ppide_trace::{RunReport, Safety, Trace};
 use serde::{Serialize, Serializer};
 use std::fmt::{self, Write};
 
@@ -67,6 +67,17 @@ pub fn check_trace(trace: &Trace, scenario: Option<TraceScenario<'_>>) -> Result
                 )));
             }
         }
+        if !r.sets.is_empty() && r.sets.len() != n {
+            return Err(TraceError::Inconsistent(format!(
+                "rounds[{k}].sets has {} entries, expected {n} or none",
+                r.sets.len()
+            )));
+        }
+        if r.sets.iter().flatten().any(|s| s[2].is_nan() || s[2] < 0.0) {
+            return Err(TraceError::Inconsistent(format!(
+                "rounds[{k}].sets has a negative or undefined radius"
+            )));
+        }
         if r.executed.is_empty() {
             return Err(TraceError::Inconsistent(format!(
                 "rounds[{k}].executed is empty"
@@ -77,6 +88,8 @@ pub fn check_trace(trace: &Trace, scenario: Option<TraceScenario<'_>>) -> Result
             .iter()
             .chain(r.poses.iter().flatten())
             .chain(r.executed.iter().flatten())
+            .chain(r.planned.iter().flatten())
+            .chain(r.sets.iter().flatten().flatten())
             .all(|v| v.is_finite());
         if !finite {
             return Err(TraceError::Inconsistent(format!(
@@ -381,6 +394,11 @@ struct ReplayRound<'a> {
     s: Option<Vec<Cm>>,
     /// The path planned.
     path: Cm,
+    /// The receding mode's planned trajectory: its points, then their times.
+    pl: Cm,
+    plt: Cm,
+    /// The prediction sets: per obstacle, x, y and r for each lead.
+    ps: Vec<Cm>,
     /// The executed motion's points.
     x: Cm,
     /// Their times.
@@ -433,6 +451,13 @@ fn replay_data(trace: &Trace, f: &Frame, outcome: String) -> String {
                         .collect()
                 }),
                 path: Cm::of(r.path.iter().flatten().copied()),
+                pl: Cm::of(r.planned.iter().flat_map(|s| [s[1], s[2]])),
+                plt: Cm::of(r.planned.iter().map(|s| s[0])),
+                ps: r
+                    .sets
+                    .iter()
+                    .map(|s| Cm::of(s.iter().flatten().copied()))
+                    .collect(),
                 x: Cm::of(r.executed.iter().flat_map(|s| [s[1], s[2]])),
                 xt: Cm::of(r.executed.iter().map(|s| s[0])),
                 w: u8::from(r.waited),
@@ -457,7 +482,7 @@ fn replay_svg(trace: &Trace, f: &Frame) -> String {
         f.height()
     );
     axes(&mut svg, f);
-    let _ = write!(svg, r#"<g id="regions"></g>"#);
+    let _ = write!(svg, r#"<g id="regions"></g><g id="sets"></g>"#);
     for (i, &seg) in trace.segments.iter().enumerate() {
         if seg {
             let _ = write!(
@@ -474,7 +499,7 @@ fn replay_svg(trace: &Trace, f: &Frame) -> String {
     let (s, g) = (v2(trace.start), v2(trace.goal));
     let _ = write!(
         svg,
-        r##"<polyline id="trail" fill="none" stroke="#56B4E9" stroke-width="2" points=""/><polyline id="path" fill="none" stroke="#009E73" stroke-width="2.5" points=""/><g id="nodes"></g><circle cx="{:.2}" cy="{:.2}" r="6" fill="#009E73" stroke="#000"/><rect x="{:.2}" y="{:.2}" width="12" height="12" fill="#D55E00" stroke="#000"/><circle id="robot" r="{:.2}" fill="#000" fill-opacity="0.8"/></svg>"##,
+        r##"<polyline id="trail" fill="none" stroke="#56B4E9" stroke-width="2" points=""/><polyline id="path" fill="none" stroke="#009E73" stroke-width="2.5" points=""/><g id="nodes"></g><polyline id="planned" fill="none" stroke="#CC79A7" stroke-width="2.5" stroke-dasharray="6 3" points=""/><g id="ticks"></g><circle cx="{:.2}" cy="{:.2}" r="6" fill="#009E73" stroke="#000"/><rect x="{:.2}" y="{:.2}" width="12" height="12" fill="#D55E00" stroke="#000"/><circle id="robot" r="{:.2}" fill="#000" fill-opacity="0.8"/></svg>"##,
         f.x(s.x),
         f.y(s.y),
         f.x(g.x) - 6.0,
@@ -539,10 +564,20 @@ pub fn replay_html(
     check_trace(trace, None)?;
     let (min, max) = (v2(trace.workspace[0]), v2(trace.workspace[1]));
     let f = Frame::new(min, max, 720.0, 60.0, 20.0);
-    let swept_key = if trace.rounds.iter().any(|r| r.regions.is_some()) {
+    let swept_key = if trace.safety == Safety::Receding {
+        r#"<span style="color:#E69F00">▨ regions the route is planned against (each obstacle where it is predicted at the lookahead's end, grown)</span>"#
+    } else if trace.rounds.iter().any(|r| r.regions.is_some()) {
         r#"<span style="color:#E69F00">▨ regions planned against (swept, grown by radius and margin)</span>"#
     } else {
         ""
+    };
+    let swept_key = if trace.rounds.iter().any(|r| !r.planned.is_empty()) {
+        format!(
+            "{swept_key}{}",
+            r#"<span style="color:#CC79A7">⋯ trajectory planned in space-time (a dot a second)</span><span style="color:#0072B2">◯ prediction sets (fainter further ahead)</span>"#
+        )
+    } else {
+        swept_key.to_string()
     };
     let robot_key = if trace.radius > 0.0 {
         format!("● robot (a disc of radius {} m)", trace.radius)
@@ -561,7 +596,7 @@ pub fn replay_html(
             ("FRAMES", &frames),
             ("END", &end),
             ("ROBOT_KEY", &esc(&robot_key)),
-            ("SWEPT_KEY", swept_key),
+            ("SWEPT_KEY", &swept_key),
             ("SVG", &replay_svg(trace, &f)),
             ("DATA", &replay_data(trace, &f, outcome_text(trace, report))),
         ],

@@ -268,6 +268,30 @@ fn a_broken_or_foreign_trace_is_a_clear_error() {
     assert_eq!(strip_svg("x", &trace).unwrap_err(), TraceError::Empty);
 }
 
+#[test]
+fn a_receding_replay_draws_the_planned_trajectory_and_the_sets_and_refuses_bad_sets() {
+    let mut trace = default_trace(Safety::Receding);
+    let html = replay_html("x", &trace, None).unwrap();
+    assert!(html.contains("trajectory planned in space-time"));
+    assert!(html.contains(r#"id="planned""#) && html.contains(r#"id="sets""#));
+    let k = trace
+        .rounds
+        .iter()
+        .position(|r| !r.planned.is_empty())
+        .expect("a round planned in space-time");
+    assert!(html.contains("\"pl\":["));
+    trace.rounds[k].sets[0] = vec![[1.0, 2.0, -0.5]];
+    assert_eq!(
+        check_trace(&trace, None).unwrap_err().to_string(),
+        format!("trace: rounds[{k}].sets has a negative or undefined radius")
+    );
+    trace.rounds[k].sets.pop();
+    assert!(check_trace(&trace, None).is_err());
+    trace.rounds[k].sets.clear();
+    trace.rounds[k].planned[0][1] = f64::NAN;
+    assert!(check_trace(&trace, None).is_err());
+}
+
 /// 500 rounds of 50 moving obstacles, swept regions included, stay under 5 MB.
 #[test]
 fn a_long_replay_stays_small() {
@@ -293,6 +317,8 @@ fn a_long_replay_stays_small() {
                 regions: Some(vec![shape.iter().chain(&shape).copied().collect(); n]),
                 poses,
                 path: vec![[1.0, 2.0], [30.0, 40.0], [95.0, 50.0]],
+                planned: Vec::new(),
+                sets: Vec::new(),
                 executed: vec![
                     [t, 5.0 + 0.18 * t, 50.0],
                     [t + 0.4, 5.5 + 0.18 * t, 50.5],
