@@ -221,18 +221,7 @@ fn benchmark_sources(index: usize, data: Option<&PathBuf>) -> Result<Sources, Fa
 /// and their average.
 pub fn evaluate_lines(args: &EvaluateArgs) -> Result<Vec<String>, Failure> {
     let Some(benchmark) = args.benchmark else {
-        if args.datasets.len() > MAX_DATASETS {
-            return Err(Failure::input(format!(
-                "--dataset: {} files, at most {MAX_DATASETS} accepted",
-                args.datasets.len()
-            )));
-        }
-        let sources = args
-            .datasets
-            .iter()
-            .map(|p| Ok((p.display().to_string(), read_capped(p)?)))
-            .collect::<Result<Sources, Failure>>()?;
-        let out = evaluate_sources(args, None, &sources)?;
+        let out = evaluate_sources(args, None, &read_datasets(args)?)?;
         return Ok(vec![serde_json::to_string(&out).unwrap_or_default()]);
     };
     let chosen: Vec<usize> = match benchmark {
@@ -287,20 +276,23 @@ fn parse_sources(sources: &Sources) -> Result<Vec<Recording>, Failure> {
         .collect()
 }
 
-/// The recordings named by `--dataset` (bounded in number and size), parsed.
-fn read_recordings(args: &EvaluateArgs) -> Result<Vec<Recording>, Failure> {
+/// The files named by `--dataset` (bounded in number and size), read whole.
+fn read_datasets(args: &EvaluateArgs) -> Result<Sources, Failure> {
     if args.datasets.len() > MAX_DATASETS {
         return Err(Failure::input(format!(
             "--dataset: {} files, at most {MAX_DATASETS} accepted",
             args.datasets.len()
         )));
     }
-    let sources = args
-        .datasets
+    args.datasets
         .iter()
         .map(|p| Ok((p.display().to_string(), read_capped(p)?)))
-        .collect::<Result<Sources, Failure>>()?;
-    parse_sources(&sources)
+        .collect()
+}
+
+/// The recordings named by `--dataset`, parsed.
+fn read_recordings(args: &EvaluateArgs) -> Result<Vec<Recording>, Failure> {
+    parse_sources(&read_datasets(args)?)
 }
 
 /// One evaluation of the predictor of `args` on pooled recordings.

@@ -272,21 +272,25 @@ impl RoundPlanner {
         }
     }
 
+    /// The predicted trajectories of the obstacles from `t` (the sensed pose, then the
+    /// predicted ones a round apart).
+    fn futures(&self, p: &DynamicProblem, pred: &Predictions, t: f64) -> Vec<MovingObstacle> {
+        self.forecaster
+            .futures(&p.obstacles, &pred.sensed, &pred.ahead, t, p.round)
+    }
+
     /// Stage 5, timed mode: the candidates over the horizon, checked against the predicted
-    /// trajectories; the chosen one's first round.
+    /// trajectories (`futures`, keeping `needs`); the chosen one's first round.
     fn choose_motion(
         &mut self,
         p: &DynamicProblem,
-        pred: &Predictions,
+        (futures, needs): (&[MovingObstacle], &Needs),
         world: &World,
         plan: Option<&Plan>,
         t: f64,
         pos: DVec2,
     ) -> (TimedPath, Verdict) {
         let until = t + self.cfg.horizon as f64 * p.round;
-        let futures: Vec<MovingObstacle> =
-            self.forecaster
-                .futures(&p.obstacles, &pred.sensed, &pred.ahead, t, p.round);
         let setting = Setting {
             pos,
             t,
@@ -306,11 +310,10 @@ impl RoundPlanner {
             speed: p.speed,
             workspace: p.workspace,
         };
-        let reach = reaches(&futures, t, lookout.until);
-        let needs = self.needs(p, t);
+        let reach = reaches(futures, t, lookout.until);
         // Standing still is always a candidate (the robot stands in the workspace), so there
         // is always a choice; without one, the robot waits where it stands, unchecked.
-        let (chosen, verdict) = match choose(&cands, &futures, &reach, &needs, &lookout) {
+        let (chosen, verdict) = match choose(&cands, futures, &reach, needs, &lookout) {
             Some((_, verdict, plan_b)) => (plan_b.clamped(&p.workspace), verdict),
             None => (
                 TimedPath::wait(pos, t, until),
@@ -337,9 +340,7 @@ impl RoundPlanner {
         t: f64,
         pos: DVec2,
     ) -> (TimedPath, bool) {
-        let futures: Vec<MovingObstacle> =
-            self.forecaster
-                .futures(&p.obstacles, &pred.sensed, &pred.ahead, t, p.round);
+        let futures = self.futures(p, pred, t);
         let needs = self.needs(p, t);
         let guide = RouteGuide::new(plan.map(|pl| pl.path.as_slice()), p.goal, world, p.speed);
         let end = t + self.cfg.lookahead;
@@ -388,7 +389,8 @@ impl RoundPlanner {
                 (executed, false)
             }
             None => {
-                let (m, v) = self.choose_motion(p, pred, world, plan, t, pos);
+                // The same predictions and needs as the plan's: computed once.
+                let (m, v) = self.choose_motion(p, (&futures, &needs), world, plan, t, pos);
                 (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
             }
         }
@@ -451,7 +453,9 @@ impl Controller for RoundPlanner {
         let (motion, unsafe_round) = match self.cfg.safety {
             Safety::Receding => self.receding_motion(p, &pred, &world, plan.as_ref(), t, pos),
             Safety::Timed => {
-                let (m, v) = self.choose_motion(p, &pred, &world, plan.as_ref(), t, pos);
+                let (futures, needs) = (self.futures(p, &pred, t), self.needs(p, t));
+                let (m, v) =
+                    self.choose_motion(p, (&futures, &needs), &world, plan.as_ref(), t, pos);
                 (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
             }
             Safety::Snapshot | Safety::Swept => {

@@ -490,6 +490,8 @@ impl<'a> Field<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ppide_geometry::{Polygon, Segment, Workspace};
+    use ppide_motion::{Motion, Trajectory};
 
     #[test]
     fn a_need_through_knots_never_decreases_and_holds_outside_them() {
@@ -549,8 +551,6 @@ mod tests {
         assert_eq!(out.len(), 1, "{out:?}");
         assert!(out[0].0 <= 1.5 && out[0].0 > 1.5 - 2.0 * QUANTUM, "{out:?}");
     }
-    use ppide_geometry::{Polygon, Segment, Workspace};
-    use ppide_motion::{Motion, Trajectory};
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)
