@@ -406,8 +406,9 @@ fn perf(check: bool, reuse: Option<&std::path::Path>) -> ExitCode {
 
 /// The property tests with cheap cases: (package, test target) pairs; `--lib` for a crate's
 /// own unit tests.
-const STATIC_PROPERTIES: [(&str, &str); 4] = [
+const STATIC_PROPERTIES: [(&str, &str); 5] = [
     ("ppide-geometry", "--test=props"),
+    ("ppide-motion", "--test=props"),
     ("ppide-search", "--test=props"),
     ("ppide-scene", "--test=exact_numbers"),
     ("ppide-astar", "--lib"),

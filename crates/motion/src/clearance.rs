@@ -8,7 +8,10 @@
 //! translates uniformly, the relative path is a straight segment and the distance is computed
 //! directly. Elsewhere the piece is cut into sub-steps in which no point of the obstacle moves
 //! more than `step`, each taken as straight; the true relative path stays within `step` of that
-//! chord, so a conservative check ([`Check::conservative`]) subtracts it.
+//! chord, so a conservative check ([`Check::conservative`]) subtracts it. Sub-steps that are
+//! sure to stay at least the cap away are skipped, not measured (conservative advancement: the
+//! answer is the one measuring them gives), so a fast-turning obstacle far from the robot costs
+//! a chord now and then rather than one every `step` of its fastest point's motion.
 
 use crate::MovingObstacle;
 use ppide_geometry::{DVec2, distance_point_segment, rigid};
@@ -121,42 +124,144 @@ pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check
         substeps: 1,
     };
     for w in cuts.windows(2) {
-        let (ta, tb) = (w[0], w[1]);
-        let uniform = o.uniform_on(ta, tb);
-        let (steps, slack) = if uniform {
-            (1, 0.0)
-        } else {
-            let moves = o.max_vertex_speed(ta, tb) * (tb - ta);
-            let n = (moves / c.step).ceil();
-            let n = if n.is_finite() {
-                n as usize
-            } else {
-                MAX_SUBSTEPS
-            };
-            (
-                n.clamp(1, MAX_SUBSTEPS),
-                if c.conservative { c.step } else { 0.0 },
-            )
-        };
-        out.substeps += steps;
-        for k in 0..steps {
-            let (sa, sb) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
-            let (ua, ub) = (ta + (tb - ta) * sa, ta + (tb - ta) * sb);
-            let (p, q) = (body(o, robot(ua), ua), body(o, robot(ub), ub));
-            let d = chord_distance(o, p, q) - slack;
-            out.min = out.min.min(d);
-            if d < c.need && out.first_below.is_none() {
-                out.first_below = Some(if uniform {
-                    let (t, n) = first_below_on_chord(o, p, q, ua, ub, c);
-                    out.substeps += n;
-                    t
-                } else {
-                    ua
-                });
-            }
-        }
+        check_piece(o, &robot, (a, b, dt), (w[0], w[1]), c, &mut out);
     }
     out
+}
+
+/// Checks one piece [ta, tb] of the interval, where the obstacle's motion does not bend:
+/// exactly in one chord if it translates uniformly, else in sub-steps; adds to `out`.
+fn check_piece(
+    o: &MovingObstacle,
+    robot: &impl Fn(f64) -> DVec2,
+    (a, b, dt): (DVec2, DVec2, f64),
+    (ta, tb): (f64, f64),
+    c: &Check,
+    out: &mut Clearance,
+) {
+    let uniform = o.uniform_on(ta, tb);
+    let (steps, slack) = if uniform {
+        (1, 0.0)
+    } else {
+        let moves = o.max_vertex_speed(ta, tb) * (tb - ta);
+        let n = (moves / c.step).ceil();
+        let n = if n.is_finite() {
+            n as usize
+        } else {
+            MAX_SUBSTEPS
+        };
+        (
+            n.clamp(1, MAX_SUBSTEPS),
+            if c.conservative { c.step } else { 0.0 },
+        )
+    };
+    let skip = Skip::new(o, (a, b, dt), (ta, tb), steps, slack, c);
+    let mut k = 0;
+    while k < steps {
+        let (sa, sb) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
+        let (ua, ub) = (ta + (tb - ta) * sa, ta + (tb - ta) * sb);
+        let (p, q) = (body(o, robot(ua), ua), body(o, robot(ub), ub));
+        let raw = chord_distance(o, p, q);
+        let d = raw - slack;
+        out.substeps += 1;
+        out.min = out.min.min(d);
+        if d < c.need && out.first_below.is_none() {
+            out.first_below = Some(if uniform {
+                let (t, n) = first_below_on_chord(o, p, q, ua, ub, c);
+                out.substeps += n;
+                t
+            } else {
+                ua
+            });
+        }
+        k += 1;
+        let far = skip
+            .chords_after(raw, || robot(ub).distance(o.pose(ub).position))
+            .min(steps - k);
+        if far > 0 {
+            // Every skipped chord is at least `skip.floor` away: only a lower bound is
+            // owed there, and no violation can hide in it.
+            out.min = out.min.min(skip.floor);
+            k += far;
+        }
+    }
+}
+
+/// A margin on [`Skip`]'s bound for rounding in the distances it stands for: absolute, m,
+/// and relative to the size of the coordinates (the distances are computed in floats from
+/// coordinates up to 1e9, validated in ppide_scene::limits).
+const SKIP_TOLERANCE: (f64, f64) = (1e-6, 1e-12);
+
+/// Conservative advancement over a piece's sub-steps: after a chord measured `raw` away, how
+/// many of the following chords are sure to be at least `floor` away (the check's cap), so
+/// that they need not be measured. The answer is exactly the one measuring them would give:
+/// skipped chords change no violation and no distance below the cap.
+///
+/// Why it holds: the robot's true distance to the obstacle changes at most at the speed of the
+/// robot plus that of the obstacle's fastest point (`closing`), and it is at least `raw` where
+/// the last chord ends. A later chord joins two true relative positions, so each of its points
+/// is within half its length of one of them; its length, in the body frame, is bounded by the
+/// relative speed there, which grows with the robot's distance from the reference point.
+struct Skip {
+    /// No chord is skipped unless it is sure to be at least this far, m (the check's cap).
+    floor: f64,
+    /// What the bound must clear beyond `floor`: the slack and the rounding margin, m.
+    extra: f64,
+    /// The duration of one sub-step, s.
+    step: f64,
+    /// The robot's speed plus the obstacle's fastest point's, m/s.
+    closing: f64,
+    /// The robot's speed plus the reference point's, m/s.
+    drift: f64,
+    /// The obstacle's largest turn rate, rad/s.
+    turn: f64,
+}
+
+impl Skip {
+    fn new(
+        o: &MovingObstacle,
+        (a, b, dt): (DVec2, DVec2, f64),
+        (ta, tb): (f64, f64),
+        steps: usize,
+        slack: f64,
+        c: &Check,
+    ) -> Skip {
+        let speed = if dt > 0.0 { a.distance(b) / dt } else { 0.0 };
+        let size = a.abs().max_element().max(b.abs().max_element())
+            + o.origin().abs().max_element()
+            + o.reach();
+        Skip {
+            // A piece measured in one chord has nothing to skip.
+            floor: if steps > 1 {
+                c.cap.max(c.need)
+            } else {
+                f64::INFINITY
+            },
+            extra: slack + SKIP_TOLERANCE.0 + SKIP_TOLERANCE.1 * size,
+            step: (tb - ta) / steps as f64,
+            closing: speed + o.max_vertex_speed(ta, tb),
+            drift: speed + o.max_reference_speed(ta, tb),
+            turn: o.max_turn_rate(ta, tb),
+        }
+    }
+
+    /// How many chords after one that measured `raw` (ending where the robot is `from_ref`
+    /// away from the obstacle's reference point) are sure to be at least `floor` away.
+    fn chords_after(&self, raw: f64, from_ref: impl FnOnce() -> f64) -> usize {
+        let room = raw - self.floor - self.extra;
+        if room.is_nan() || room <= 0.0 {
+            return 0;
+        }
+        let spread = self.step * (self.drift + self.turn * from_ref()) / 2.0;
+        let rate = self.closing + self.step * self.turn * self.drift / 2.0;
+        let chords = (room - spread) / rate / self.step;
+        if chords >= 1.0 {
+            // Saturates at usize::MAX for a still robot beside a still-standing bound.
+            chords as usize
+        } else {
+            0
+        }
+    }
 }
 
 /// The first time along a straight relative chord (from `p` at `ta` to `q` at `tb`) that the

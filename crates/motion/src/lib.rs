@@ -427,7 +427,17 @@ impl MovingObstacle {
 
     /// An upper bound on the speed of any point of the obstacle over [t0, t1].
     pub fn max_vertex_speed(&self, t0: f64, t1: f64) -> f64 {
-        self.motion.max_speed(self.origin, t0, t1) + self.motion.max_turn_rate(t0, t1) * self.reach
+        self.max_reference_speed(t0, t1) + self.max_turn_rate(t0, t1) * self.reach
+    }
+
+    /// An upper bound on the reference point's speed over [t0, t1].
+    pub fn max_reference_speed(&self, t0: f64, t1: f64) -> f64 {
+        self.motion.max_speed(self.origin, t0, t1)
+    }
+
+    /// An upper bound on the turn rate over [t0, t1], rad/s.
+    pub fn max_turn_rate(&self, t0: f64, t1: f64) -> f64 {
+        self.motion.max_turn_rate(t0, t1)
     }
 }
 
