@@ -15,6 +15,7 @@ pub mod pictures;
 pub mod predictor_tables;
 pub mod records;
 pub mod table3;
+pub mod tables_task;
 pub mod verify;
 
 /// Where `cargo xtask tables` writes, relative to the workspace root.
@@ -106,4 +107,18 @@ pub fn tables_files(
     let mut files = quick_files();
     files.extend(full_files);
     Ok((assemble(&quick_markdown(), &full), files))
+}
+
+/// Writes generated files under the workspace root, naming each on stderr; the first failure
+/// ends it, naming the file.
+pub fn write_files(root: &std::path::Path, files: &[(String, String)]) -> Result<(), String> {
+    for (f, text) in files {
+        let target = root.join(f);
+        if let Some(dir) = target.parent() {
+            let _ = std::fs::create_dir_all(dir);
+        }
+        std::fs::write(&target, text).map_err(|e| format!("{}: {e}", target.display()))?;
+        eprintln!("wrote {f}");
+    }
+    Ok(())
 }

@@ -72,7 +72,7 @@ use std::process::{Command, ExitCode};
 enum Task {
     /// Regenerate docs/tables.md and its pictures; the full section from the records of its
     /// runs (about two hours on 2 cores to make them all, for Table 3's BP rows).
-    Tables(TablesArgs),
+    Tables(xtask::tables_task::TablesArgs),
     /// Regenerate docs/pedestrians.md and its pictures (a few minutes, for the BP rows).
     Pedestrians {
         #[command(flatten)]
@@ -149,47 +149,6 @@ enum Task {
     },
 }
 
-/// What `cargo xtask tables` does: by default, make every batch's shards that are not made
-/// yet (in target/records/tables, resumable), then as `--from` that directory.
-#[derive(Args)]
-#[command(group(clap::ArgGroup::new("mode").multiple(false)))]
-struct TablesArgs {
-    /// Rewrite docs/tables.md from the fast sections and the committed records (no runs).
-    #[arg(long, group = "mode")]
-    quick: bool,
-    /// Write nothing; fail when a section or picture is not what the code and the committed
-    /// records give (the full section byte for byte).
-    #[arg(long, group = "mode")]
-    check: bool,
-    /// As --check, then rerun N runs chosen at random among the committed records (the seed
-    /// printed) and fail unless each reproduces its record in every outcome field.
-    #[arg(long, group = "mode", value_name = "N")]
-    verify: Option<usize>,
-    /// The seed that chooses --verify's runs (default: a fresh one, printed).
-    #[arg(long, requires = "verify")]
-    seed: Option<u64>,
-    /// Build the full section from the shards in DIR (`ppide bench --out` files of every batch
-    /// the tables need, e.g. from a cluster), replacing the committed records with them.
-    #[arg(long, group = "mode", value_name = "DIR")]
-    from: Option<std::path::PathBuf>,
-    /// Print the `ppide bench` command of every shard the full section needs, one a line, each
-    /// writing its records into DIR (for GNU parallel, Slurm, any scheduler: docs/cluster.md).
-    #[arg(long, group = "mode", value_name = "DIR")]
-    plan: Option<std::path::PathBuf>,
-    /// Shards per batch (--plan and the default run; at most one per run).
-    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u64).range(1..=10_000))]
-    shards: u64,
-    /// At most this many runs per batch (a preview of the full tables, or a test).
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
-    sims: Option<u64>,
-    /// With --plan: only the shards whose output file does not exist yet (a resume).
-    #[arg(long, requires = "plan")]
-    missing: bool,
-    /// The binary --plan's commands call.
-    #[arg(long, default_value = "ppide", requires = "plan")]
-    bin: String,
-}
-
 /// How much of a generated document to redo.
 #[derive(Args)]
 #[group(multiple = false)]
@@ -211,7 +170,7 @@ impl Mode {
 
 fn main() -> ExitCode {
     match Task::parse() {
-        Task::Tables(args) => match tables(&args) {
+        Task::Tables(args) => match xtask::tables_task::tables(&args) {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {
                 eprintln!("xtask: {e}");
@@ -421,7 +380,7 @@ const RUN_PROPERTIES: [(&str, &str); 2] = [
 ];
 
 fn proptest(cases: u32, run_cases: u32, seed: Option<u64>) -> ExitCode {
-    let seed = seed.unwrap_or_else(fresh_seed);
+    let seed = seed.unwrap_or_else(xtask::tables_task::fresh_seed);
     eprintln!("xtask: property tests from seed {seed} (repeat with --seed {seed})");
     let mut failed = false;
     let runs = STATIC_PROPERTIES
@@ -552,156 +511,6 @@ fn static_stats(sims: u64, seed: u64) -> ExitCode {
         }
     }
     ExitCode::SUCCESS
-}
-
-fn tables(args: &TablesArgs) -> Result<(), String> {
-    use xtask::records::{RecordSet, SHARDS_DIR, TABLES_RECORDS, plan, ppide_binary, run_missing};
-    let root = xtask::workspace_root();
-    let scale = args
-        .sims
-        .map_or(xtask::table3::FULL, xtask::table3::Scale::at_most);
-    let progress = |msg: &str| eprintln!("xtask: {msg}");
-    if let Some(dir) = &args.plan {
-        let jobs = plan(&xtask::table3::batches(scale), args.shards, dir);
-        for job in jobs
-            .into_iter()
-            .filter(|j| !(args.missing && j.out.exists()))
-        {
-            let words: Vec<String> = std::iter::once(args.bin.clone())
-                .chain(job.args)
-                .map(|w| xtask::records::shell_word(&w))
-                .collect();
-            println!("{}", words.join(" "));
-        }
-        return Ok(());
-    }
-    if args.check || args.verify.is_some() {
-        let (set, scale) = xtask::committed_records(&root)?;
-        check_tables(&root, &set, scale)?;
-        if let Some(n) = args.verify {
-            let crossings = check_crossings(&root)?;
-            let mut set = set;
-            set.batches.extend(crossings.batches);
-            let seed = args.seed.unwrap_or_else(fresh_seed);
-            eprintln!(
-                "xtask: verifying {n} runs of {TABLES_RECORDS}/ and {}/ chosen from seed {seed} (repeat with --seed {seed})",
-                xtask::crowds::CROSSINGS_RECORDS
-            );
-            let bin = ppide_binary(&root)?;
-            let chosen = xtask::verify::choose(&set, n, seed);
-            let failures = xtask::verify::verify(&bin, &set, &chosen, &progress);
-            if !failures.is_empty() {
-                return Err(format!(
-                    "{} of {} runs differ from their records (seed {seed}):\n{}",
-                    failures.len(),
-                    chosen.len(),
-                    failures.join("\n")
-                ));
-            }
-            eprintln!(
-                "xtask: {} runs reproduced their records in every outcome field",
-                chosen.len()
-            );
-        }
-        return Ok(());
-    }
-    let set = if args.quick {
-        xtask::committed_records(&root)?
-    } else {
-        let dir = match &args.from {
-            Some(dir) => dir.clone(),
-            None => {
-                let dir = root.join(SHARDS_DIR);
-                let bin = ppide_binary(&root)?;
-                let clock = std::time::Instant::now();
-                run_missing(
-                    &bin,
-                    &plan(&xtask::table3::batches(scale), args.shards, &dir),
-                    &progress,
-                )?;
-                progress(&format!(
-                    "the shards took {:.0} s",
-                    clock.elapsed().as_secs_f64()
-                ));
-                dir
-            }
-        };
-        let (set, extra) = RecordSet::load(&dir)?.select(&xtask::table3::batches(scale))?;
-        if !extra.is_empty() {
-            progress(&format!(
-                "{}: left out, of no table: {}",
-                dir.display(),
-                extra.join(", ")
-            ));
-        }
-        xtask::records::write_committed(&root, &set, scale)?;
-        (set, scale)
-    };
-    let (text, mut files) = xtask::tables_files(&set.0, set.1)?;
-    files.push((xtask::TABLES_PATH.to_string(), text));
-    match write_files(&root, &files) {
-        ExitCode::SUCCESS => Ok(()),
-        _ => Err("writing failed".to_string()),
-    }
-}
-
-/// The crossings' records, after checking that docs/pedestrians.md's crossings are what they
-/// give, byte for byte.
-fn check_crossings(root: &std::path::Path) -> Result<xtask::records::RecordSet, String> {
-    use xtask::pedestrians as ped;
-    let set = xtask::records::RecordSet::load(&root.join(xtask::crowds::CROSSINGS_RECORDS))?;
-    let current = std::fs::read_to_string(root.join(ped::PEDESTRIANS_PATH)).unwrap_or_default();
-    if xtask::crowds::section_of(&current).trim() != xtask::crowds::markdown(&set)?.trim() {
-        return Err(format!(
-            "stale: {}: its crossings are not what {} give: run `cargo xtask pedestrians --quick`",
-            ped::PEDESTRIANS_PATH,
-            xtask::crowds::CROSSINGS_RECORDS
-        ));
-    }
-    Ok(set)
-}
-
-/// A seed from the clock, for random choices that print it.
-fn fresh_seed() -> u64 {
-    std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(1, |d| d.as_nanos() as u64)
-}
-
-/// Fails unless docs/tables.md and its pictures are what the code and the records give: the
-/// fast sections at their printed precision, the full section and its plots byte for byte.
-fn check_tables(
-    root: &std::path::Path,
-    set: &xtask::records::RecordSet,
-    scale: xtask::table3::Scale,
-) -> Result<(), String> {
-    let (text, files) = xtask::tables_files(set, scale)?;
-    let current = std::fs::read_to_string(root.join(xtask::TABLES_PATH)).unwrap_or_default();
-    let mut stale: Vec<String> = files
-        .iter()
-        .filter(|(f, text)| {
-            !std::fs::read_to_string(root.join(f))
-                .is_ok_and(|committed| xtask::fresh::same_at_printed_precision(&committed, text))
-        })
-        .map(|(f, _)| f.clone())
-        .collect();
-    if !xtask::fresh::same_at_printed_precision(&current, &text)
-        || xtask::full_section(&current) != xtask::full_section(&text)
-    {
-        stale.insert(0, xtask::TABLES_PATH.to_string());
-    }
-    if !stale.is_empty() {
-        return Err(format!(
-            "stale: {}: run `cargo xtask tables --quick` (or `cargo xtask tables`) and commit",
-            stale.join(", ")
-        ));
-    }
-    eprintln!(
-        "{} and its pictures are what the code and {} give",
-        xtask::TABLES_PATH,
-        xtask::records::TABLES_RECORDS
-    );
-    Ok(())
 }
 
 fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
@@ -845,18 +654,13 @@ fn coverage((check, quick): (bool, bool)) -> ExitCode {
     write_files(&root, &[(cov::COVERAGE_PATH.to_string(), fresh)])
 }
 
-/// Writes generated files under the workspace root, naming each; the first failure ends it.
+/// Writes generated files under the workspace root ([`xtask::write_files`]).
 fn write_files(root: &std::path::Path, files: &[(String, String)]) -> ExitCode {
-    for (f, text) in files {
-        let target = root.join(f);
-        if let Some(dir) = target.parent() {
-            let _ = std::fs::create_dir_all(dir);
+    match xtask::write_files(root, files) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
         }
-        if let Err(e) = std::fs::write(&target, text) {
-            eprintln!("xtask: {}: {e}", target.display());
-            return ExitCode::FAILURE;
-        }
-        eprintln!("wrote {f}");
     }
-    ExitCode::SUCCESS
 }

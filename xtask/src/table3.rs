@@ -417,36 +417,11 @@ pub fn full_markdown(records: &RecordSet, scale: Scale) -> Result<(String, crate
             let _ = writeln!(out, "{}", table3_row(&o.summary, Some(&o.vs)));
             let _ = writeln!(timing, "{}", timing_row(n, &o.summary));
         }
-        let ratios: Vec<(String, Vec<f64>)> = results
-            .iter()
-            .map(|o| (&o.summary, &o.ratios))
-            .filter(|(s, _)| {
-                s.radius == 0.0 && s.sensor_noise == 0.0 && s.predictor != Forecast::Oracle.name()
-            })
-            .filter(|(s, _)| s.safety != Safety::Snapshot)
-            .map(|(s, r)| {
-                (
-                    format!("{} + {}, {}", s.planner, s.predictor, s.safety),
-                    r.clone(),
-                )
-            })
-            .collect();
-        let file = format!("docs/images/table3-r-{n}.svg");
         let _ = writeln!(
             out,
             "\n![Distribution of R, {n} obstacles](images/table3-r-{n}.svg)\n"
         );
-        files.push((
-            file,
-            ppide_viz::plot::histogram(
-                &format!("Table 3: distribution of R, {n} obstacles ({v} vertices)"),
-                "R = length / |pq|",
-                &ratios,
-                1.0,
-                1.6,
-                24,
-            ),
-        ));
+        files.push(r_histogram((n, v), &results));
     }
     out.push_str(
         "### Compute time (measured when the records were made; they differ between runs)\n\n",
@@ -457,6 +432,37 @@ pub fn full_markdown(records: &RecordSet, scale: Scale) -> Result<(String, crate
     files.push(("docs/images/speed-sweep.svg".to_string(), plot));
     out.push_str(&margin_markdown(records, scale.margin)?);
     Ok((out, files))
+}
+
+/// The distribution of R at `n` obstacles (`v` vertices) for every row that plans with a
+/// real predictor in a mode of its own (not the snapshot), point robot, no noise: its file and
+/// its picture.
+fn r_histogram((n, v): (usize, usize), results: &[Outcome]) -> (String, String) {
+    let ratios: Vec<(String, Vec<f64>)> = results
+        .iter()
+        .map(|o| (&o.summary, &o.ratios))
+        .filter(|(s, _)| {
+            s.radius == 0.0 && s.sensor_noise == 0.0 && s.predictor != Forecast::Oracle.name()
+        })
+        .filter(|(s, _)| s.safety != Safety::Snapshot)
+        .map(|(s, r)| {
+            (
+                format!("{} + {}, {}", s.planner, s.predictor, s.safety),
+                r.clone(),
+            )
+        })
+        .collect();
+    (
+        format!("docs/images/table3-r-{n}.svg"),
+        ppide_viz::plot::histogram(
+            &format!("Table 3: distribution of R, {n} obstacles ({v} vertices)"),
+            "R = length / |pq|",
+            &ratios,
+            1.0,
+            1.6,
+            24,
+        ),
+    )
 }
 
 /// The timed mode's outcome against its margin: what the default is chosen from.

@@ -41,6 +41,7 @@ macro_rules! out {
     };
 }
 
+pub mod bench;
 pub mod dynamic;
 pub mod evaluate;
 pub mod import;
@@ -87,7 +88,7 @@ enum Command {
     Simulate(dynamic::SimulateArgs),
     /// Run many random dynamic scenarios and summarise them (the paper's Table 3).
     #[command(allow_negative_numbers = true)]
-    Bench(dynamic::BenchArgs),
+    Bench(bench::BenchArgs),
     /// Draw a saved trace (from `simulate --trace`) as an HTML replay and/or an SVG strip.
     #[command(allow_negative_numbers = true)]
     Replay(dynamic::ReplayArgs),
@@ -245,7 +246,7 @@ pub fn main() -> ExitCode {
         Some(Command::Evaluate(args)) => evaluate::evaluate(&args),
         Some(Command::Import(cmd)) => import::import(&cmd),
         Some(Command::Simulate(args)) => dynamic::simulate(&args),
-        Some(Command::Bench(args)) => dynamic::bench(&args),
+        Some(Command::Bench(args)) => bench::bench(&args),
         Some(Command::Replay(args)) => dynamic::replay(&args),
         Some(Command::Summarize(args)) => summarize::run(&args),
     };

@@ -389,9 +389,10 @@ mod tests {
     #[test]
     fn a_check_past_the_round_budget_fails_at_its_start() {
         // A 90 m bar spinning at 1 rad/s about its middle: its ends move at 45 m/s, 2250
-        // sub-steps a second. It sweeps over (45, 10), 40 m below its middle, after a quarter
-        // turn (about 1.56 s, with the 0.4 m need). With 1000 sub-steps left, the first round
-        // of the wait is checked (a check in progress finishes) and the rest fails at its start.
+        // sub-steps a second where they are near. It sweeps over (45, 10), 40 m below its
+        // middle, after a quarter turn (about 1.56 s, with the 0.4 m need). With 3 sub-steps
+        // left (the check skips the far ones without counting them), the first round of the
+        // wait is checked (a check in progress finishes) and the rest fails at its start.
         let bar = Obstacle::Linear(Segment::new(v(0., 50.), v(90., 50.)).unwrap());
         let o = MovingObstacle::new(bar, Motion::new(Trajectory::Static).with_spin(1.0));
         let futures = [o];
@@ -402,7 +403,7 @@ mod tests {
             by_lead: vec![vec![0.4; 4]],
         };
         let wait = TimedPath::wait(v(45., 10.), 0.0, 20.0);
-        let mut small = Budget { left: 1000 };
+        let mut small = Budget { left: 3 };
         let verdict = evaluate(&wait, &futures, &reach, &needs, &mut small);
         assert_eq!(verdict.safe_until, 1.0);
         assert!(!small.any());

@@ -146,7 +146,17 @@ struct Aim<'g> {
     weight: f64,
 }
 
-impl Aim<'_> {
+impl<'g> Aim<'g> {
+    fn new(target: Target<'g>, lattice: &Lattice, speed: f64, bounds: &Bounds) -> Aim<'g> {
+        Aim {
+            target,
+            goal: lattice.position(lattice.goal()),
+            speed,
+            horizon: bounds.horizon,
+            weight: bounds.weight,
+        }
+    }
+
     fn h(&self, x: DVec2) -> f64 {
         match self.target {
             Target::Goal => x.distance(self.goal) / self.speed,
@@ -171,13 +181,7 @@ pub fn search(
     bounds: Bounds,
     target: Target<'_>,
 ) -> (Outcome, usize) {
-    let aim = Aim {
-        target,
-        goal: lattice.position(lattice.goal()),
-        speed,
-        horizon: bounds.horizon,
-        weight: bounds.weight,
-    };
+    let aim = Aim::new(target, lattice, speed, &bounds);
     // The heuristic of each vertex, computed once (a guide's estimate is not free).
     let mut cache = vec![f64::NAN; lattice.vertices()];
     let mut h = |v: Vertex| {
@@ -202,16 +206,7 @@ pub fn search(
         if entry & END != 0 {
             let s = entry & !(END | LAZY);
             if entry & LAZY != 0 {
-                // Only a lower bound so far: its true cost goes back in the queue.
-                if let Target::Horizon { at, guide } = target
-                    && let Some(rest) = guide.finish(lattice.position(field.owner(s)))
-                {
-                    let g = book.g[s as usize];
-                    let end = g.max(at) + bounds.weight * rest;
-                    if end <= bounds.ceiling {
-                        open.push(key(end, g, s | END));
-                    }
-                }
+                requeue_with_true_cost(field, lattice, &book, &mut open, (s, target), &bounds);
                 continue;
             }
             return (
@@ -257,6 +252,28 @@ pub fn search(
         }
     }
     (Outcome::Exhausted, expansions)
+}
+
+/// A plan ending at state `s` at the horizon was queued with only a lower bound on its cost:
+/// queues it again with its true cost, the guide's rest of the way (if the guide has one and
+/// it is within the ceiling).
+fn requeue_with_true_cost(
+    field: &Field<'_>,
+    lattice: &Lattice,
+    book: &Book,
+    open: &mut BinaryHeap<Key>,
+    (s, target): (u32, Target<'_>),
+    bounds: &Bounds,
+) {
+    if let Target::Horizon { at, guide } = target
+        && let Some(rest) = guide.finish(lattice.position(field.owner(s)))
+    {
+        let g = book.g[s as usize];
+        let end = g.max(at) + bounds.weight * rest;
+        if end <= bounds.ceiling {
+            open.push(key(end, g, s | END));
+        }
+    }
 }
 
 /// Pushes every state of `w` reachable from state `s` over an edge taking `tau` seconds.

@@ -56,73 +56,86 @@ pub fn check_trace(trace: &Trace, scenario: Option<TraceScenario<'_>>) -> Result
         )));
     }
     for (k, r) in trace.rounds.iter().enumerate() {
-        for (field, len) in [
-            ("poses", r.poses.len()),
-            ("predicted_poses", r.predicted_poses.len()),
-            ("obstacles", r.obstacles.len()),
-        ] {
-            if len != n {
-                return Err(TraceError::Inconsistent(format!(
-                    "rounds[{k}].{field} has {len} entries, expected {n}"
-                )));
-            }
-        }
-        if !r.sets.is_empty() && r.sets.len() != n {
+        check_round(k, r, n)?;
+    }
+    if let Some(scenario) = scenario {
+        check_same_scenario(trace, scenario)?;
+    }
+    Ok(())
+}
+
+/// Round `k` of a trace with `n` obstacles: every list of the right length, finite numbers.
+fn check_round(k: usize, r: &ppide_trace::TraceRound, n: usize) -> Result<(), TraceError> {
+    for (field, len) in [
+        ("poses", r.poses.len()),
+        ("predicted_poses", r.predicted_poses.len()),
+        ("obstacles", r.obstacles.len()),
+    ] {
+        if len != n {
             return Err(TraceError::Inconsistent(format!(
-                "rounds[{k}].sets has {} entries, expected {n} or none",
-                r.sets.len()
-            )));
-        }
-        if r.sets.iter().flatten().any(|s| s[2].is_nan() || s[2] < 0.0) {
-            return Err(TraceError::Inconsistent(format!(
-                "rounds[{k}].sets has a negative or undefined radius"
-            )));
-        }
-        if r.executed.is_empty() {
-            return Err(TraceError::Inconsistent(format!(
-                "rounds[{k}].executed is empty"
-            )));
-        }
-        let finite = r
-            .robot
-            .iter()
-            .chain(r.poses.iter().flatten())
-            .chain(r.executed.iter().flatten())
-            .chain(r.planned.iter().flatten())
-            .chain(r.sets.iter().flatten().flatten())
-            .all(|v| v.is_finite());
-        if !finite {
-            return Err(TraceError::Inconsistent(format!(
-                "rounds[{k}] has a non-finite number"
+                "rounds[{k}].{field} has {len} entries, expected {n}"
             )));
         }
     }
-    if let Some(TraceScenario {
+    if !r.sets.is_empty() && r.sets.len() != n {
+        return Err(TraceError::Inconsistent(format!(
+            "rounds[{k}].sets has {} entries, expected {n} or none",
+            r.sets.len()
+        )));
+    }
+    if r.sets.iter().flatten().any(|s| s[2].is_nan() || s[2] < 0.0) {
+        return Err(TraceError::Inconsistent(format!(
+            "rounds[{k}].sets has a negative or undefined radius"
+        )));
+    }
+    if r.executed.is_empty() {
+        return Err(TraceError::Inconsistent(format!(
+            "rounds[{k}].executed is empty"
+        )));
+    }
+    let finite = r
+        .robot
+        .iter()
+        .chain(r.poses.iter().flatten())
+        .chain(r.executed.iter().flatten())
+        .chain(r.planned.iter().flatten())
+        .chain(r.sets.iter().flatten().flatten())
+        .all(|v| v.is_finite());
+    if !finite {
+        return Err(TraceError::Inconsistent(format!(
+            "rounds[{k}] has a non-finite number"
+        )));
+    }
+    Ok(())
+}
+
+/// The trace was made from `scenario`: the same workspace, start, goal and shapes.
+fn check_same_scenario(trace: &Trace, scenario: TraceScenario<'_>) -> Result<(), TraceError> {
+    let TraceScenario {
         workspace: ws,
         start,
         goal,
         shapes,
-    }) = scenario
-    {
-        if ws != trace.workspace {
-            return Err(TraceError::OtherScenario("its workspace differs".into()));
-        }
-        if start != trace.start || goal != trace.goal {
-            return Err(TraceError::OtherScenario(
-                "its start or goal differs".into(),
-            ));
-        }
-        if shapes.len() != n {
-            return Err(TraceError::OtherScenario(format!(
-                "it has {n} obstacles, the scenario {}",
-                shapes.len()
-            )));
-        }
-        if let Some(i) = (0..n).find(|&i| shapes[i] != trace.shapes[i]) {
-            return Err(TraceError::OtherScenario(format!(
-                "its obstacles[{i}] differs"
-            )));
-        }
+    } = scenario;
+    let n = trace.shapes.len();
+    if ws != trace.workspace {
+        return Err(TraceError::OtherScenario("its workspace differs".into()));
+    }
+    if start != trace.start || goal != trace.goal {
+        return Err(TraceError::OtherScenario(
+            "its start or goal differs".into(),
+        ));
+    }
+    if shapes.len() != n {
+        return Err(TraceError::OtherScenario(format!(
+            "it has {n} obstacles, the scenario {}",
+            shapes.len()
+        )));
+    }
+    if let Some(i) = (0..n).find(|&i| shapes[i] != trace.shapes[i]) {
+        return Err(TraceError::OtherScenario(format!(
+            "its obstacles[{i}] differs"
+        )));
     }
     Ok(())
 }
