@@ -67,7 +67,13 @@ fn long_functions(lines: &[&str]) -> Vec<(usize, usize, String)> {
 fn no_source_file_or_function_is_too_long() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
     let mut files = Vec::new();
-    for dir in ["crates", "xtask/src", "fuzz/src", "fuzz/fuzz_targets", "python/src"] {
+    for dir in [
+        "crates",
+        "xtask/src",
+        "fuzz/src",
+        "fuzz/fuzz_targets",
+        "python/src",
+    ] {
         sources(&root.join(dir), &mut files);
     }
     assert!(files.len() > 50, "found only {} source files", files.len());
