@@ -22,7 +22,7 @@
 
 use ppide_astar::GridAstar;
 use ppide_geometry::{DVec2, World, path_length};
-use ppide_planner::{Forecast, Outcome, RunReport, Safety, SimConfig, Trace};
+use ppide_planner::{Forecast, RunOutcome, RunReport, Safety, SimConfig, Trace};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::{DynamicProblem, Problem, Scenario};
 use ppide_search::{PaperSearch, Planner, Visgraph, shortcut};
@@ -281,7 +281,7 @@ fn check_report(report: &RunReport, name: &str) {
     );
     assert_ne!(
         report.outcome,
-        Outcome::ContractViolation,
+        RunOutcome::ContractViolation,
         "{name}: our controller broke the contract: {:?}",
         report.violation
     );

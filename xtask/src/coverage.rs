@@ -14,7 +14,7 @@ use ppide_coverage::{
 };
 use ppide_pedestrians::{BENCHMARKS, Recording, parse};
 use ppide_predict::PredictorKind;
-use ppide_predict::conformal::{DEFAULT_GAMMA, Pooling, SCORE_WINDOW, Settings};
+use ppide_predict::conformal::{ConformalSettings, DEFAULT_GAMMA, Pooling, SCORE_WINDOW};
 use std::fmt::Write;
 use std::ops::Range;
 
@@ -37,7 +37,7 @@ const FAST: [PredictorKind; 4] = [
     PredictorKind::Cv,
     PredictorKind::Ca,
     PredictorKind::Last,
-    PredictorKind::Linear,
+    PredictorKind::LeastSquares,
 ];
 /// The predictors of the full section.
 const FULL: [PredictorKind; 3] = [PredictorKind::Ar, PredictorKind::Rbf, PredictorKind::Bp];
@@ -200,7 +200,7 @@ fn intro(cfg: &Config) -> String {
          today's error margins add the heading error times the obstacle's reach). Sensing is \
          exact here; with sensing noise the sets are calibrated against the sensed positions, \
          the only truth the robot has.\n\n\
-         In the loop: `PredictionSets::new(n, α, K, &Prior::Linear {{ per_lead: PRIOR_SPEED * \
+         In the loop: `PredictionSets::new(n, α, K, &Prior::Proportional {{ per_lead: PRIOR_SPEED * \
          round }})` once per run; every round `observe(round, &sensed, &present)` before \
          predicting and `record(round, &predicted, &present)` after; `radius(i, k)` is obstacle \
          i's radius k rounds ahead.\n\n\
@@ -285,7 +285,7 @@ fn targets(rows: &[&Row]) -> String {
 
 /// One tuning candidate's result.
 struct Candidate {
-    settings: Settings,
+    settings: ConformalSettings,
     prior_speed: f64,
     gap: f64,
     radius: f64,
@@ -298,7 +298,7 @@ fn tune(progress: &dyn Fn(&str)) -> (Vec<Candidate>, usize) {
         for &window in &WINDOWS {
             for &prior_speed in &PRIOR_SPEEDS {
                 let cfg = Config {
-                    settings: Settings { gamma, window },
+                    settings: ConformalSettings { gamma, window },
                     prior_speed,
                     ..Config::default()
                 };

@@ -233,7 +233,7 @@ fn smoke_rows(sims: u64, n: usize, v: usize) -> Vec<Outcome> {
             ..SETUP
         };
         if !references.iter().any(|(r, _)| *r == row.radius) {
-            let settings = ppide_spacetime::Settings::default();
+            let settings = ppide_spacetime::ReferenceSettings::default();
             let Ok(refs) =
                 ppide_spacetime::reference_batch(sims, 1, (n, v), setup, &settings, &|| {})
             else {

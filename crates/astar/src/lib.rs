@@ -12,7 +12,7 @@
 //!
 //! let ws = Workspace::new(DVec2::ZERO, DVec2::splat(100.0)).unwrap();
 //! let wall = Segment::new(DVec2::new(40.0, 20.0), DVec2::new(40.0, 60.0)).unwrap();
-//! let world = World::new(ws, vec![Obstacle::Linear(wall)]);
+//! let world = World::new(ws, vec![Obstacle::Segment(wall)]);
 //! let plan = GridAstar::default().plan(&world, DVec2::new(5.0, 50.0), DVec2::new(95.0, 50.0)).unwrap();
 //! assert!(plan.length() > 90.0);
 //! ```
@@ -108,7 +108,7 @@ impl Grid {
             for (a, b) in o.edges() {
                 g.mark_segment(a, b);
             }
-            if let Obstacle::Planar(poly) = o {
+            if let Obstacle::Polygon(poly) = o {
                 g.fill_interior(poly.vertices());
             }
         }

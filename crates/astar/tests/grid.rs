@@ -15,7 +15,7 @@ fn rasterisation_blocks_every_touched_cell() {
     let seg = Segment::new(v(0.5, 9.5), v(9.2, 6.1)).unwrap();
     let world = World::new(
         Workspace::new(v(0., 0.), v(10., 10.)).unwrap(),
-        vec![Obstacle::Planar(tri), Obstacle::Linear(seg)],
+        vec![Obstacle::Polygon(tri), Obstacle::Segment(seg)],
     );
     let g = Grid::rasterize(&world, 0.5).unwrap();
     // Sample densely: any sample point on or inside an obstacle lies in a blocked cell.
@@ -43,7 +43,7 @@ fn rasterisation_blocks_every_touched_cell() {
 #[test]
 fn astar_plans_round_a_wall_and_reports_no_path() {
     let ws = Workspace::new(v(0., 0.), v(100., 100.)).unwrap();
-    let wall = Obstacle::Linear(Segment::new(v(40., 20.), v(40., 60.)).unwrap());
+    let wall = Obstacle::Segment(Segment::new(v(40., 20.), v(40., 60.)).unwrap());
     let world = World::new(ws, vec![wall]);
     let (p, q) = (v(5., 50.), v(95., 50.));
     let plan = GridAstar::default().plan(&world, p, q).unwrap();
@@ -58,7 +58,7 @@ fn astar_plans_round_a_wall_and_reports_no_path() {
     assert!(smooth.length() <= plan.length());
     let boxed = World::new(
         ws,
-        vec![Obstacle::Planar(
+        vec![Obstacle::Polygon(
             Polygon::new(vec![v(80., 40.), v(100., 40.), v(100., 60.), v(80., 60.)]).unwrap(),
         )],
     );
@@ -70,7 +70,7 @@ fn astar_plans_round_a_wall_and_reports_no_path() {
     );
     let sealed = World::new(
         ws,
-        vec![Obstacle::Linear(
+        vec![Obstacle::Segment(
             Segment::new(v(80., 0.), v(80., 100.)).unwrap(),
         )],
     );

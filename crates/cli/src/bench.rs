@@ -311,8 +311,8 @@ fn progress_bar(len: u64) -> Option<indicatif::ProgressBar> {
 /// spacetime`, with `--margin`), and as the yardstick (`--reference`, margin 0). When both
 /// have the same settings they are one batch.
 struct References {
-    planner: Option<ppide_spacetime::Settings>,
-    yardstick: Option<ppide_spacetime::Settings>,
+    planner: Option<ppide_spacetime::ReferenceSettings>,
+    yardstick: Option<ppide_spacetime::ReferenceSettings>,
 }
 
 impl References {
@@ -359,7 +359,7 @@ impl References {
         ),
         Failure,
     > {
-        let go = |settings: &ppide_spacetime::Settings| {
+        let go = |settings: &ppide_spacetime::ReferenceSettings| {
             ppide_spacetime::reference_batch(
                 sims,
                 first,

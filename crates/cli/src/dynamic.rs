@@ -109,7 +109,7 @@ impl LoopArgs {
         &self,
         ws: &ppide_geometry::Workspace,
         margin: f64,
-    ) -> Result<ppide_spacetime::Settings, Failure> {
+    ) -> Result<ppide_spacetime::ReferenceSettings, Failure> {
         let moves = match self.reference_moves {
             8 => ppide_spacetime::Moves::Eight,
             16 => ppide_spacetime::Moves::Sixteen,
@@ -120,7 +120,7 @@ impl LoopArgs {
                 return Err(Failure::input("reference-cell: must be a positive number"));
             }
         }
-        let settings = ppide_spacetime::Settings {
+        let settings = ppide_spacetime::ReferenceSettings {
             margin: metres("margin", margin)?,
             cell: self.reference_cell,
             moves,

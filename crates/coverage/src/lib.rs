@@ -33,7 +33,7 @@ use ppide_pedestrians::{ImportError, ImportOptions, Recording, import};
 use ppide_planner::{Forecast, Forecaster};
 use ppide_predict::PredictorKind;
 use ppide_predict::conformal::{
-    ConformalError, LeadTally, Pooling, PredictionSets, Prior, Settings,
+    ConformalError, ConformalSettings, LeadTally, Pooling, PredictionSets, Prior,
 };
 use ppide_scene::{GenError, ScenarioError};
 use rayon::prelude::*;
@@ -63,7 +63,7 @@ pub struct Config {
     /// The prior's speed, m/s ([`PRIOR_SPEED`]).
     pub prior_speed: f64,
     /// The calibrator's learning rate and window.
-    pub settings: Settings,
+    pub settings: ConformalSettings,
     /// How the obstacles' scores are pooled.
     pub pooling: Pooling,
 }
@@ -73,7 +73,7 @@ impl Default for Config {
         Config {
             alpha: DEFAULT_ALPHA,
             prior_speed: PRIOR_SPEED,
-            settings: Settings::default(),
+            settings: ConformalSettings::default(),
             pooling: Pooling::default(),
         }
     }
@@ -217,7 +217,7 @@ pub fn measure(
         return Err(CoverageError::PriorSpeed(cfg.prior_speed));
     }
     let n = obstacles.len();
-    let prior = Prior::Linear {
+    let prior = Prior::Proportional {
         per_lead: cfg.prior_speed * round,
     };
     let mut sets = PredictionSets::with(n, cfg.alpha, leads, &prior, cfg.settings, cfg.pooling)?;

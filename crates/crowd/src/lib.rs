@@ -39,7 +39,7 @@ pub use orca::{CROWDNAV_ORCA, OrcaParams, simulate};
 pub use placement::{Human, place};
 
 use ppide_scene::{
-    Kind, MotionSpec, ObstacleSpec, RobotSpec, Scenario, TrajectorySpec, WorkspaceSpec,
+    MotionSpec, ObstacleSpec, RobotSpec, Scenario, ShapeKind, TrajectorySpec, WorkspaceSpec,
     disc_polygon,
 };
 use std::fmt;
@@ -210,7 +210,7 @@ pub fn generate(params: &CrowdParams) -> Result<Scenario, CrowdError> {
     let obstacles = samples
         .iter()
         .map(|track| ObstacleSpec {
-            kind: Kind::Polygon,
+            kind: ShapeKind::Polygon,
             vertices: disc_polygon([track[0][1], track[0][2]], HUMAN_RADIUS),
             motion: Some(MotionSpec::Trajectory(TrajectorySpec {
                 samples: track.clone(),

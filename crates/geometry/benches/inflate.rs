@@ -119,11 +119,11 @@ fn capsules(obstacles: &[Obstacle], delta: f64) -> Vec<Obstacle> {
                 .map(|&d| a + d)
                 .chain(offsets.iter().map(|&d| b + d))
                 .collect();
-            out.push(Obstacle::Planar(
+            out.push(Obstacle::Polygon(
                 Polygon::hull_of(pts).expect("a k-gon has area"),
             ));
         }
-        if let Obstacle::Planar(_) = o {
+        if let Obstacle::Polygon(_) = o {
             out.push(o.clone());
         }
     }
@@ -169,7 +169,7 @@ fn io_grow(obstacles: &[Obstacle], delta: f64, slack: bool) -> (Vec<Obstacle>, u
     let mut holes = 0;
     for o in obstacles {
         let shapes = match o {
-            Obstacle::Linear(s) => {
+            Obstacle::Segment(s) => {
                 let path: Vec<[f64; 2]> = s.ends().iter().map(|p| [p.x, p.y]).collect();
                 let style = StrokeStyle::new(2.0 * r)
                     .line_join(LineJoin::Round(step))
@@ -177,7 +177,7 @@ fn io_grow(obstacles: &[Obstacle], delta: f64, slack: bool) -> (Vec<Obstacle>, u
                     .end_cap(LineCap::Round(step));
                 path.stroke(style, false)
             }
-            Obstacle::Planar(p) => {
+            Obstacle::Polygon(p) => {
                 let mut path: Vec<[f64; 2]> = p.vertices().iter().map(|v| [v.x, v.y]).collect();
                 if !p.is_ccw() {
                     // i_overlay takes clockwise contours for holes and shrinks them.
@@ -189,7 +189,7 @@ fn io_grow(obstacles: &[Obstacle], delta: f64, slack: bool) -> (Vec<Obstacle>, u
         for shape in shapes {
             holes += shape.len() - 1;
             let outer: Vec<DVec2> = shape[0].iter().map(|p| DVec2::new(p[0], p[1])).collect();
-            out.push(Obstacle::Planar(
+            out.push(Obstacle::Polygon(
                 Polygon::new(outer).expect("i_overlay's contour is a simple polygon"),
             ));
         }
@@ -237,8 +237,8 @@ fn covered(pieces: &[Obstacle], boxes: &[Aabb], x: DVec2) -> bool {
     pieces.iter().zip(boxes).any(|(p, b)| {
         b.contains(x)
             && match p {
-                Obstacle::Planar(poly) => poly.locate(x) != Location::Outside,
-                Obstacle::Linear(_) => false,
+                Obstacle::Polygon(poly) => poly.locate(x) != Location::Outside,
+                Obstacle::Segment(_) => false,
             }
     })
 }
@@ -301,7 +301,7 @@ fn oracle(
                 see(a + (c - a) * (k as f64 / (EDGE_SAMPLES + 1) as f64));
             }
         }
-        if let Obstacle::Planar(poly) = p {
+        if let Obstacle::Polygon(poly) = p {
             let mut got = 0;
             for _ in 0..EXCESS_SAMPLES * 20 {
                 let x = DVec2::new(

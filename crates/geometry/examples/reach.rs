@@ -14,7 +14,7 @@ fn main() {
         DVec2::new(1.0, 2.0),
     ])
     .expect("a simple polygon");
-    let world = World::new(ws, vec![Obstacle::Linear(wall), Obstacle::Planar(square)]);
+    let world = World::new(ws, vec![Obstacle::Segment(wall), Obstacle::Polygon(square)]);
 
     let p = DVec2::new(3.0, 5.0);
     for (q, what) in [

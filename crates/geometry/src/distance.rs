@@ -40,7 +40,7 @@ impl Obstacle {
                 return 0.0;
             }
         }
-        if let Obstacle::Planar(poly) = self
+        if let Obstacle::Polygon(poly) = self
             && poly.locate(p) != Location::Outside
         {
             return 0.0;
@@ -56,7 +56,7 @@ impl Obstacle {
             .map(|(a, b)| distance_point_segment(x, a, b))
             .fold(f64::INFINITY, f64::min);
         match self {
-            Obstacle::Planar(poly) if poly.locate(x) == Location::Inside => -d,
+            Obstacle::Polygon(poly) if poly.locate(x) == Location::Inside => -d,
             _ => d,
         }
     }
@@ -73,7 +73,7 @@ mod tests {
 
     #[test]
     fn distances_to_a_square_and_a_wall() {
-        let sq = Obstacle::Planar(
+        let sq = Obstacle::Polygon(
             Polygon::new(vec![v(0., 0.), v(2., 0.), v(2., 2.), v(0., 2.)]).unwrap(),
         );
         assert_eq!(sq.distance_to_segment(v(3., -5.), v(3., 5.)), 1.0);
@@ -83,7 +83,7 @@ mod tests {
         assert_eq!(sq.signed_distance(v(1., 0.5)), -0.5);
         assert_eq!(sq.signed_distance(v(1., 0.)), 0.0);
         assert_eq!(sq.signed_distance(v(5., 1.)), 3.0);
-        let wall = Obstacle::Linear(Segment::new(v(0., 0.), v(0., 4.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(0., 0.), v(0., 4.)).unwrap());
         assert_eq!(wall.distance_to_segment(v(1., 6.), v(-1., 6.)), 2.0);
         assert_eq!(wall.distance_to_segment(v(1., 2.), v(-1., 2.)), 0.0);
         assert_eq!(wall.signed_distance(v(0., 2.)), 0.0);

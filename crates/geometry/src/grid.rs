@@ -99,7 +99,7 @@ impl Grid {
         (g.edge_start, g.edge_ids) = compress(nx * ny, &mut lists);
         lists.clear();
         for (i, (o, b)) in obstacles.iter().zip(boxes).enumerate() {
-            if let Obstacle::Planar(_) = o {
+            if let Obstacle::Polygon(_) = o {
                 g.box_cells(b, |c| lists.push((c as u32, i as u32)));
             }
         }

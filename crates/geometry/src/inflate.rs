@@ -69,7 +69,7 @@ fn grow_convex(points: &[DVec2], delta: f64) -> Option<Obstacle> {
     for &p in points {
         all.extend(offsets.iter().map(|&d| p + d));
     }
-    Polygon::hull_of(all).map(Obstacle::Planar)
+    Polygon::hull_of(all).map(Obstacle::Polygon)
 }
 
 /// Whether a polygon is convex (every turn left or straight, in its own orientation).
@@ -91,9 +91,9 @@ pub fn inflate(o: &Obstacle, delta: f64) -> Vec<Obstacle> {
         return vec![o.clone()];
     }
     let pieces: Vec<Vec<DVec2>> = match o {
-        Obstacle::Linear(s) => vec![s.ends().to_vec()],
-        Obstacle::Planar(p) if is_convex(p) => vec![p.vertices().to_vec()],
-        Obstacle::Planar(p) => triangles(p),
+        Obstacle::Segment(s) => vec![s.ends().to_vec()],
+        Obstacle::Polygon(p) if is_convex(p) => vec![p.vertices().to_vec()],
+        Obstacle::Polygon(p) => triangles(p),
     };
     let grown: Vec<Obstacle> = pieces
         .iter()
@@ -167,14 +167,14 @@ mod tests {
 
     fn covered(pieces: &[Obstacle], x: DVec2) -> bool {
         pieces.iter().any(|p| match p {
-            Obstacle::Planar(poly) => poly.locate(x) != Location::Outside,
-            Obstacle::Linear(_) => false,
+            Obstacle::Polygon(poly) => poly.locate(x) != Location::Outside,
+            Obstacle::Segment(_) => false,
         })
     }
 
     #[test]
     fn a_grown_segment_is_one_convex_stadium() {
-        let wall = Obstacle::Linear(Segment::new(v(0., 0.), v(4., 0.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(0., 0.), v(4., 0.)).unwrap());
         let grown = inflate(&wall, 0.5);
         assert_eq!(grown.len(), 1);
         assert!(covered(&grown, v(2., 0.5)));
@@ -188,7 +188,7 @@ mod tests {
         // Found by measurement: without widening by the coordinates' ulps, this point at
         // 0.1499999765 m from the corner was left out.
         let c = 1e9;
-        let sq = Obstacle::Planar(
+        let sq = Obstacle::Polygon(
             Polygon::new(vec![
                 v(c, c),
                 v(c + 1.0, c),
@@ -205,7 +205,7 @@ mod tests {
     #[test]
     fn a_non_convex_polygon_is_grown_piece_by_piece() {
         // A U open to the top: its notch (2 m wide) closes when grown by more than 1 m.
-        let u = Obstacle::Planar(
+        let u = Obstacle::Polygon(
             Polygon::new(vec![
                 v(0., 0.),
                 v(6., 0.),

@@ -20,7 +20,7 @@
 //! let square = Polygon::new(vec![
 //!     DVec2::new(1.0, 1.0), DVec2::new(2.0, 1.0), DVec2::new(2.0, 2.0), DVec2::new(1.0, 2.0),
 //! ]).unwrap();
-//! let world = World::new(ws, vec![Obstacle::Linear(wall), Obstacle::Planar(square)]);
+//! let world = World::new(ws, vec![Obstacle::Segment(wall), Obstacle::Polygon(square)]);
 //!
 //! let (p, q) = (DVec2::new(3.0, 5.0), DVec2::new(7.0, 5.0));
 //! assert!(!world.reach(p, q));                      // the wall is in the way

@@ -388,29 +388,30 @@ pub enum Location {
     Outside,
 }
 
-/// An obstacle: linear (a segment, the paper's set L) or planar (a simple polygon, set S).
+/// An obstacle: a segment (the paper's linear obstacles, its set L) or a simple polygon (its
+/// planar obstacles, set S).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Obstacle {
     /// A wall of zero thickness.
-    Linear(Segment),
+    Segment(Segment),
     /// A solid simple polygon.
-    Planar(Polygon),
+    Polygon(Polygon),
 }
 
 impl Obstacle {
     /// The vertices (a segment's two endpoints, or a polygon's corners), as given.
     pub fn vertices(&self) -> &[DVec2] {
         match self {
-            Obstacle::Linear(s) => s.ends(),
-            Obstacle::Planar(p) => p.vertices(),
+            Obstacle::Segment(s) => s.ends(),
+            Obstacle::Polygon(p) => p.vertices(),
         }
     }
 
     /// The reference point of rigid motion: a polygon's area centroid, a segment's midpoint.
     pub fn reference_point(&self) -> DVec2 {
         match self {
-            Obstacle::Linear(s) => (s.ends[0] + s.ends[1]) * 0.5,
-            Obstacle::Planar(p) => p.centroid(),
+            Obstacle::Segment(s) => (s.ends[0] + s.ends[1]) * 0.5,
+            Obstacle::Polygon(p) => p.centroid(),
         }
     }
 
@@ -418,10 +419,10 @@ impl Obstacle {
     /// distinct under rotation and translation.
     pub fn moved(&self, pivot: DVec2, angle: f64, shift: DVec2) -> Obstacle {
         match self {
-            Obstacle::Linear(s) => Obstacle::Linear(Segment {
+            Obstacle::Segment(s) => Obstacle::Segment(Segment {
                 ends: s.ends.map(|v| rigid(v, pivot, angle, shift)),
             }),
-            Obstacle::Planar(p) => Obstacle::Planar(p.moved(pivot, angle, shift)),
+            Obstacle::Polygon(p) => Obstacle::Polygon(p.moved(pivot, angle, shift)),
         }
     }
 
@@ -430,8 +431,10 @@ impl Obstacle {
     /// Grazing a vertex and sliding along an edge do not count. Exact.
     pub fn collides(&self, a: DVec2, b: DVec2) -> bool {
         match self {
-            Obstacle::Linear(s) => segments_meet(a, b, s.ends[0], s.ends[1]) == SegmentsMeet::Cross,
-            Obstacle::Planar(poly) => {
+            Obstacle::Segment(s) => {
+                segments_meet(a, b, s.ends[0], s.ends[1]) == SegmentsMeet::Cross
+            }
+            Obstacle::Polygon(poly) => {
                 let n = poly.vertices.len();
                 let mut touched = false;
                 for k in 0..n {
@@ -476,8 +479,8 @@ impl Obstacle {
     /// The number of edges: 1 for a segment, n for a polygon.
     pub fn edge_count(&self) -> usize {
         match self {
-            Obstacle::Linear(_) => 1,
-            Obstacle::Planar(p) => p.vertices().len(),
+            Obstacle::Segment(_) => 1,
+            Obstacle::Polygon(p) => p.vertices().len(),
         }
     }
 
@@ -638,8 +641,9 @@ mod tests {
 
     #[test]
     fn collides_only_on_strict_entry() {
-        let sq =
-            Obstacle::Planar(Polygon::new(pts(&[(0., 0.), (2., 0.), (2., 2.), (0., 2.)])).unwrap());
+        let sq = Obstacle::Polygon(
+            Polygon::new(pts(&[(0., 0.), (2., 0.), (2., 2.), (0., 2.)])).unwrap(),
+        );
         let v = DVec2::new;
         assert!(sq.collides(v(-1., 1.), v(3., 1.)));
         assert!(
@@ -653,7 +657,7 @@ mod tests {
             !sq.collides(v(0., 1.), v(0., 1.)),
             "standing on the boundary"
         );
-        let wall = Obstacle::Linear(Segment::new(v(0., 0.), v(0., 2.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(0., 0.), v(0., 2.)).unwrap());
         assert!(wall.collides(v(-1., 1.), v(1., 1.)));
         assert!(
             !wall.collides(v(-1., 2.), v(1., 2.)),
@@ -671,14 +675,14 @@ mod tests {
 
     #[test]
     fn moved_rotates_about_the_pivot() {
-        let s = Obstacle::Linear(Segment::new(DVec2::new(1., 0.), DVec2::new(3., 0.)).unwrap());
+        let s = Obstacle::Segment(Segment::new(DVec2::new(1., 0.), DVec2::new(3., 0.)).unwrap());
         let m = s.moved(
             DVec2::new(2., 0.),
             std::f64::consts::FRAC_PI_2,
             DVec2::new(0., 1.),
         );
         let [a, b] = *match &m {
-            Obstacle::Linear(s) => s.ends(),
+            Obstacle::Segment(s) => s.ends(),
             _ => unreachable!(),
         };
         assert!(

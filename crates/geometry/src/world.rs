@@ -95,10 +95,10 @@ impl World {
     /// The obstacle (by index) that holds `x` strictly inside, if any.
     pub fn obstacle_containing(&self, x: DVec2) -> Option<usize> {
         let inside = |i: usize| match &self.obstacles[i] {
-            Obstacle::Planar(poly) => {
+            Obstacle::Polygon(poly) => {
                 self.boxes[i].contains(x) && poly.locate(x) == Location::Inside
             }
-            Obstacle::Linear(_) => false,
+            Obstacle::Segment(_) => false,
         };
         match &self.grid {
             // Listed in increasing index, so the first hit is the lowest index, as below.
@@ -161,7 +161,7 @@ impl World {
             .edges_in(cell)
             .iter()
             .map(|&id| g.edges[id as usize].obstacle)
-            .filter(|&i| matches!(self.obstacles[i as usize], Obstacle::Linear(_)))
+            .filter(|&i| matches!(self.obstacles[i as usize], Obstacle::Segment(_)))
             .chain(g.polygons_in(cell).iter().copied())
             .filter(|&i| self.boxes[i as usize].contains(x))
             .collect();
@@ -211,10 +211,10 @@ mod tests {
         DVec2::new(x, y)
     }
     fn seg(a: (f64, f64), b: (f64, f64)) -> Obstacle {
-        Obstacle::Linear(Segment::new(v(a.0, a.1), v(b.0, b.1)).unwrap())
+        Obstacle::Segment(Segment::new(v(a.0, a.1), v(b.0, b.1)).unwrap())
     }
     fn poly(pts: &[(f64, f64)]) -> Obstacle {
-        Obstacle::Planar(Polygon::new(pts.iter().map(|&(x, y)| v(x, y)).collect()).unwrap())
+        Obstacle::Polygon(Polygon::new(pts.iter().map(|&(x, y)| v(x, y)).collect()).unwrap())
     }
     fn world(obs: Vec<Obstacle>) -> World {
         World::new(Workspace::new(v(0., 0.), v(10., 10.)).unwrap(), obs)

@@ -58,8 +58,8 @@ fn oracle(world: &World, p: DVec2, q: DVec2) -> Option<bool> {
             return Some(false);
         }
         match o {
-            Obstacle::Linear(_) => {}
-            Obstacle::Planar(poly) => {
+            Obstacle::Segment(_) => {}
+            Obstacle::Polygon(poly) => {
                 for k in 0..=ORACLE_SAMPLES {
                     let x = p.lerp(q, k as f64 / ORACLE_SAMPLES as f64);
                     if inside_float(poly.vertices(), x) {

@@ -320,13 +320,13 @@ mod tests {
 
     fn square_at(x: f64, y: f64, motion: Motion) -> MovingObstacle {
         let sq = Polygon::new(vec![v(x, y), v(x + 2., y), v(x + 2., y + 2.), v(x, y + 2.)]);
-        MovingObstacle::new(Obstacle::Planar(sq.unwrap()), motion)
+        MovingObstacle::new(Obstacle::Polygon(sq.unwrap()), motion)
     }
 
     #[test]
     fn a_passing_wall_comes_within_its_closest_distance() {
         // A wall moving right at 1 m/s; the robot waits at (5, 1): closest at t = 5, distance 0.
-        let wall = Obstacle::Linear(Segment::new(v(0., 0.), v(0., 2.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(0., 0.), v(0., 2.)).unwrap());
         let m = MovingObstacle::new(
             wall,
             Motion::new(Trajectory::Linear {

@@ -12,7 +12,7 @@
 //! use ppide_geometry::{DVec2, Obstacle, Segment};
 //! use ppide_motion::{Motion, MovingObstacle, Trajectory};
 //!
-//! let wall = Obstacle::Linear(Segment::new(DVec2::new(0.0, 0.0), DVec2::new(0.0, 2.0)).unwrap());
+//! let wall = Obstacle::Segment(Segment::new(DVec2::new(0.0, 0.0), DVec2::new(0.0, 2.0)).unwrap());
 //! let m = MovingObstacle::new(wall, Motion::new(Trajectory::Linear { velocity: DVec2::new(1.0, 0.0) }));
 //! assert_eq!(m.pose(2.0).position, DVec2::new(2.0, 1.0));
 //! assert_eq!(m.at(2.0).vertices()[1], DVec2::new(2.0, 2.0));
@@ -450,7 +450,7 @@ mod tests {
         DVec2::new(x, y)
     }
     fn square() -> Obstacle {
-        Obstacle::Planar(Polygon::new(vec![v(0., 0.), v(2., 0.), v(2., 2.), v(0., 2.)]).unwrap())
+        Obstacle::Polygon(Polygon::new(vec![v(0., 0.), v(2., 0.), v(2., 2.), v(0., 2.)]).unwrap())
     }
     fn close(a: DVec2, b: DVec2) {
         assert!((a - b).length() < 1e-9, "{a} != {b}");
@@ -524,7 +524,7 @@ mod tests {
     #[test]
     fn bounce_reflects_off_the_walls() {
         let ws = Workspace::new(v(0., 0.), v(10., 10.)).unwrap();
-        let seg = Obstacle::Linear(Segment::new(v(4., 5.), v(6., 5.)).unwrap());
+        let seg = Obstacle::Segment(Segment::new(v(4., 5.), v(6., 5.)).unwrap());
         let m = MovingObstacle::new(
             seg,
             Motion::new(Trajectory::Linear {

@@ -26,9 +26,9 @@ fn obstacle() -> impl Strategy<Value = MovingObstacle> {
     )
         .prop_filter_map("a degenerate shape", |(v, (vx, vy), acc, spin, bounce)| {
             let base = if v.len() == 2 {
-                Obstacle::Linear(Segment::new(v[0], v[1]).ok()?)
+                Obstacle::Segment(Segment::new(v[0], v[1]).ok()?)
             } else {
-                Obstacle::Planar(Polygon::new(v).ok()?)
+                Obstacle::Polygon(Polygon::new(v).ok()?)
             };
             let velocity = DVec2::new(vx, vy);
             let path = if acc == 0.0 {
@@ -91,7 +91,7 @@ fn a_far_spinning_vertex_is_measured_only_when_it_comes_near() {
     ])
     .unwrap();
     let o = MovingObstacle::new(
-        Obstacle::Planar(tri),
+        Obstacle::Polygon(tri),
         Motion::new(Trajectory::Linear {
             velocity: DVec2::new(-0.016, -1.2466),
         })

@@ -27,8 +27,8 @@ fn main() {
     for (kind, input, history) in [
         (PredictorKind::Cv, Input::Positions, None),
         (PredictorKind::Last, Input::Positions, None),
-        (PredictorKind::Linear, Input::Positions, Some(3)),
-        (PredictorKind::Linear, Input::Increments, None),
+        (PredictorKind::LeastSquares, Input::Positions, Some(3)),
+        (PredictorKind::LeastSquares, Input::Increments, None),
     ] {
         let method = Method {
             input,

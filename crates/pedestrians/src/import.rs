@@ -3,7 +3,7 @@
 
 use crate::parse::Recording;
 use ppide_scene::{
-    Kind, MotionSpec, ObstacleSpec, RobotSpec, Scenario, TrajectorySpec, WorkspaceSpec,
+    MotionSpec, ObstacleSpec, RobotSpec, Scenario, ShapeKind, TrajectorySpec, WorkspaceSpec,
     disc_polygon,
 };
 use std::collections::BTreeMap;
@@ -135,7 +135,7 @@ pub fn import(rec: &Recording, opts: &ImportOptions) -> Result<Scenario, ImportE
     let obstacles: Vec<ObstacleSpec> = tracks
         .values()
         .map(|samples| ObstacleSpec {
-            kind: Kind::Polygon,
+            kind: ShapeKind::Polygon,
             vertices: disc_polygon([samples[0][1], samples[0][2]], opts.radius),
             motion: Some(MotionSpec::Trajectory(TrajectorySpec {
                 samples: samples.clone(),

@@ -63,7 +63,12 @@ fn cv_and_linear_scores_equal_the_hand_computed_ones() {
     // through t = 0..7, x = 0, 1, 0, 1, ... has mean 0.5 at t = 3.5 and slope
     // Σ(t - 3.5)(x - 0.5) / Σ(t - 3.5)² = 2 / 42 = 1/21, so frame 7 + k is predicted at
     // 0.5 + (3.5 + k) / 21, off by |k - 7| / 21 from x = 1: ADE 36 / (21 · 12) = 1/7, FDE 5/21.
-    let lin = evaluate(&Method::new(PredictorKind::Linear), &w.tracks, &STANDARD).unwrap();
+    let lin = evaluate(
+        &Method::new(PredictorKind::LeastSquares),
+        &w.tracks,
+        &STANDARD,
+    )
+    .unwrap();
     assert!(near(lin.ade, (1.0 + 1.0 / 7.0) / 2.0), "{lin:?}");
     assert!(near(lin.fde, (1.0 + 5.0 / 21.0) / 2.0), "{lin:?}");
     // The medians of two windows are their means.
@@ -81,7 +86,7 @@ fn a_shorter_history_and_increments_change_what_the_predictor_sees() {
     // linear on the last 2 frames is cv.
     let m = Method {
         history: Some(2),
-        ..Method::new(PredictorKind::Linear)
+        ..Method::new(PredictorKind::LeastSquares)
     };
     let e = evaluate(&m, &w.tracks, &STANDARD).unwrap();
     assert!(near(e.ade, 3.75) && near(e.fde, 6.5), "{e:?}");

@@ -20,7 +20,7 @@ pub const EVASIVE_SPEEDS: [f64; 2] = [1.0, 0.5];
 #[derive(Debug, Clone)]
 pub struct Candidate {
     /// What kind of move it is (for traces and tests).
-    pub kind: Kind,
+    pub kind: CandidateKind,
     /// The motion, from the robot's position now to the horizon's end.
     pub motion: TimedPath,
     /// The planned remaining distance to the goal from where it ends (an estimate off the
@@ -30,7 +30,7 @@ pub struct Candidate {
 
 /// The kinds of candidate.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Kind {
+pub enum CandidateKind {
     /// Along the plan at this fraction of v0.
     Follow(f64),
     /// Along the plan at v0 for this fraction of a round's travel, then waiting.
@@ -123,13 +123,15 @@ pub fn candidates(s: &Setting) -> Vec<Candidate> {
     let mut out = Vec::with_capacity(8 + 4 * HEADINGS);
     // Ends that rejoin no plan vertex count as worse than standing still.
     let stuck = s.plan.map_or(0.0, |p| beyond(p, 0.0)) + s.speed * (s.until - s.t);
-    let mut push = |kind: Kind, motion: TimedPath| {
+    let mut push = |kind: CandidateKind, motion: TimedPath| {
         if !motion.inside(s.workspace) || motion.start() != (s.t, s.pos) {
             return;
         }
         let end = motion.end().1;
         let remaining = match (kind, s.plan) {
-            (Kind::Follow(_) | Kind::StopAt(_), Some(plan)) => beyond(plan, motion.length()),
+            (CandidateKind::Follow(_) | CandidateKind::StopAt(_), Some(plan)) => {
+                beyond(plan, motion.length())
+            }
             _ => remaining(s.plan, s.world, s.goal, end).unwrap_or(stuck + s.pos.distance(end)),
         };
         out.push(Candidate {
@@ -141,31 +143,34 @@ pub fn candidates(s: &Setting) -> Vec<Candidate> {
     if let Some(plan) = s.plan.filter(|p| p.len() >= 2) {
         for f in FOLLOW_SPEEDS {
             push(
-                Kind::Follow(f),
+                CandidateKind::Follow(f),
                 TimedPath::along(plan, s.speed * f, s.t, s.until),
             );
         }
         for f in STOP_FRACTIONS {
             let stop_at = s.t + f * s.round;
             push(
-                Kind::StopAt(f),
+                CandidateKind::StopAt(f),
                 TimedPath::along(plan, s.speed, s.t, stop_at).hold_until(s.until),
             );
         }
     }
-    push(Kind::Wait, TimedPath::wait(s.pos, s.t, s.until));
+    push(CandidateKind::Wait, TimedPath::wait(s.pos, s.t, s.until));
     if let Some(prev) = s.previous
         && prev.end().0 > s.t
         && s.workspace.clamp(prev.position(s.t)) == s.pos
     {
         let tail = prev.between(s.t, s.until).clamped(s.workspace);
-        push(Kind::Tail, tail.hold_until(s.until));
+        push(CandidateKind::Tail, tail.hold_until(s.until));
     }
     if !s.trail.is_empty() {
         let mut back = vec![s.pos];
         back.extend(s.trail.iter().rev().copied().filter(|&p| p != s.pos));
         if back.len() >= 2 {
-            push(Kind::Back, TimedPath::along(&back, s.speed, s.t, s.until));
+            push(
+                CandidateKind::Back,
+                TimedPath::along(&back, s.speed, s.t, s.until),
+            );
         }
     }
     for k in 0..HEADINGS {
@@ -179,7 +184,7 @@ pub fn candidates(s: &Setting) -> Vec<Candidate> {
                 let len = (speed * secs).min(free);
                 let end = s.pos + d * len;
                 push(
-                    Kind::Evade(heading, f, one_round),
+                    CandidateKind::Evade(heading, f, one_round),
                     TimedPath::along(&[s.pos, end], speed, s.t, s.until),
                 );
             }
@@ -201,7 +206,7 @@ mod tests {
         let ws = Workspace::new(v(0., 0.), v(20., 20.)).unwrap();
         // A wall the plan goes round: from (4, 2) the robot cannot cut to (10, 10).
         let wall = ppide_geometry::Segment::new(v(5., -1.), v(5., 9.)).unwrap();
-        let world = World::new(ws, vec![ppide_geometry::Obstacle::Linear(wall)]);
+        let world = World::new(ws, vec![ppide_geometry::Obstacle::Segment(wall)]);
         let plan = [v(0., 0.), v(5., 9.), v(10., 10.)];
         let goal = v(10., 10.);
         let to_corner = v(0., 0.).distance(v(5., 9.));
@@ -237,18 +242,23 @@ mod tests {
         assert!(c.iter().all(|c| c.motion.inside(&ws)));
         assert!(c.iter().all(|c| c.motion.start() == (3.0, v(1., 1.))));
         assert!(c.iter().all(|c| c.motion.end().0 == 5.0));
-        for kind in [Kind::Follow(1.0), Kind::StopAt(0.5), Kind::Wait, Kind::Back] {
+        for kind in [
+            CandidateKind::Follow(1.0),
+            CandidateKind::StopAt(0.5),
+            CandidateKind::Wait,
+            CandidateKind::Back,
+        ] {
             assert!(c.iter().any(|c| c.kind == kind), "{kind:?}");
         }
         let best = c
             .iter()
             .min_by(|a, b| a.remaining.total_cmp(&b.remaining))
             .unwrap();
-        assert_eq!(best.kind, Kind::Follow(1.0));
+        assert_eq!(best.kind, CandidateKind::Follow(1.0));
         // Evasive moves toward the near walls are cut at the wall.
         assert!(
             c.iter()
-                .any(|c| matches!(c.kind, Kind::Evade(h, _, _) if h > 3.0))
+                .any(|c| matches!(c.kind, CandidateKind::Evade(h, _, _) if h > 3.0))
         );
     }
 }

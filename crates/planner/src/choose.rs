@@ -346,7 +346,7 @@ mod tests {
 
     /// A wall sweeping right at 1 m/s, reaching x = 10 at t = 10 + `t`.
     fn wall_arriving_after(t: f64) -> MovingObstacle {
-        let wall = Obstacle::Linear(Segment::new(v(-t, 0.), v(-t, 10.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(-t, 0.), v(-t, 10.)).unwrap());
         MovingObstacle::new(
             wall,
             Motion::new(Trajectory::Linear {
@@ -393,7 +393,7 @@ mod tests {
         // middle, after a quarter turn (about 1.56 s, with the 0.4 m need). With 3 sub-steps
         // left (the check skips the far ones without counting them), the first round of the
         // wait is checked (a check in progress finishes) and the rest fails at its start.
-        let bar = Obstacle::Linear(Segment::new(v(0., 50.), v(90., 50.)).unwrap());
+        let bar = Obstacle::Segment(Segment::new(v(0., 50.), v(90., 50.)).unwrap());
         let o = MovingObstacle::new(bar, Motion::new(Trajectory::Static).with_spin(1.0));
         let futures = [o];
         let reach = reaches(&futures, 0.0, 20.0);
@@ -418,7 +418,7 @@ mod tests {
         // motion followed by the escape (standing still at its end until the lookout's end).
         let motion = TimedPath::along(&[v(1., 1.), v(3., 1.)], 1.0, 0.0, 2.0);
         let c = Candidate {
-            kind: crate::candidates::Kind::Wait,
+            kind: crate::candidates::CandidateKind::Wait,
             motion: motion.clone(),
             remaining: 0.0,
         };

@@ -6,7 +6,7 @@ use crate::{Controller, Decision, TimedPath, median, optimum_ratio};
 use ppide_geometry::{DVec2, Obstacle};
 use ppide_motion::Pose;
 use ppide_scene::DynamicProblem;
-use ppide_trace::{Outcome, RunReport, Trace, TraceRound, Violation};
+use ppide_trace::{RunOutcome, RunReport, Trace, TraceRound, Violation};
 
 fn arr(p: DVec2) -> [f64; 2] {
     [p.x, p.y]
@@ -92,9 +92,9 @@ fn empty_report(problem: &DynamicProblem, c: &dyn Controller) -> RunReport {
         sensor_noise: info.sensor_noise,
         reached: at_goal,
         outcome: if at_goal {
-            Outcome::Reached
+            RunOutcome::Reached
         } else {
-            Outcome::TimeLimit
+            RunOutcome::TimeLimit
         },
         violation: None,
         collisions: 0,
@@ -194,7 +194,7 @@ pub fn run_with(
         tally.report.rounds += 1;
         let d = controller.decide(problem, t, pos);
         if let Err(v) = check_contract(&d.motion, index, t, pos, problem) {
-            tally.report.outcome = Outcome::ContractViolation;
+            tally.report.outcome = RunOutcome::ContractViolation;
             tally.report.violation = Some(v);
             if trace {
                 let still = TimedPath::wait(pos, t, t);
@@ -213,9 +213,9 @@ pub fn run_with(
         pos = motion.end().1;
         t = arrival.unwrap_or(t + problem.round);
         if arrival.is_some() {
-            tally.report.outcome = Outcome::Reached;
+            tally.report.outcome = RunOutcome::Reached;
         } else if d.hopeless {
-            tally.report.outcome = Outcome::NoPath;
+            tally.report.outcome = RunOutcome::NoPath;
             break;
         }
     }
@@ -304,7 +304,7 @@ fn whole_trace(
         segments: problem
             .obstacles
             .iter()
-            .map(|o| matches!(o.base(), Obstacle::Linear(_)))
+            .map(|o| matches!(o.base(), Obstacle::Segment(_)))
             .collect(),
         shapes: problem.obstacles.iter().map(|o| verts(o.base())).collect(),
         origins: problem.obstacles.iter().map(|o| arr(o.origin())).collect(),

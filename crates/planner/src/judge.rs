@@ -153,7 +153,7 @@ mod tests {
     fn a_crossing_strictly_between_round_boundaries_is_caught() {
         // A wall sweeping right at 2 m/s meets a robot moving up; at the two round boundaries
         // (t = 0 and t = 2) the robot is clear of it, in between they cross.
-        let wall = Obstacle::Linear(Segment::new(v(0., 0.), v(0., 4.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(0., 0.), v(0., 4.)).unwrap());
         let o = MovingObstacle::new(
             wall,
             Motion::new(Trajectory::Linear {
@@ -168,7 +168,7 @@ mod tests {
 
     #[test]
     fn a_spinning_bar_hits_a_waiting_robot() {
-        let bar = Obstacle::Planar(
+        let bar = Obstacle::Polygon(
             Polygon::new(vec![v(-3., -0.1), v(3., -0.1), v(3., 0.1), v(-3., 0.1)]).unwrap(),
         );
         let o = MovingObstacle::new(bar, Motion::new(Trajectory::Static).with_spin(1.0));
@@ -181,7 +181,7 @@ mod tests {
 
     #[test]
     fn grazing_a_vertex_is_not_a_collision() {
-        let sq = Obstacle::Planar(
+        let sq = Obstacle::Polygon(
             Polygon::new(vec![v(0., 0.), v(2., 0.), v(2., 2.), v(0., 2.)]).unwrap(),
         );
         let o = MovingObstacle::new(sq, Motion::new(Trajectory::Static));

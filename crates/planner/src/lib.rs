@@ -48,14 +48,14 @@ pub mod swept;
 mod timed;
 mod uncertainty;
 
-pub use candidates::{Candidate, Kind as CandidateKind};
+pub use candidates::{Candidate, CandidateKind};
 pub use choose::{MAX_CHECK_SUBSTEPS, SAFETY_STEP};
 pub use cspace::PLAN_EXTRA;
 pub use forecast::{Forecast, Forecaster, MAX_SENSED, PLAUSIBLE_FACTOR, PLAUSIBLE_SLACK};
 pub use judge::{Collision, SUBSTEP_MOVE};
 pub use ppide::{NEED_FLOOR, REPLAN_HYSTERESIS, RoundPlanner};
 pub use ppide_predict::conformal::DEFAULT_ALPHA;
-pub use ppide_trace::{Outcome, RunReport, Safety, Trace, TraceRound, Violation};
+pub use ppide_trace::{RunOutcome, RunReport, Safety, Trace, TraceRound, Violation};
 pub use timed::TimedPath;
 pub use uncertainty::{ERROR_WINDOW, PredictionErrors, SET_GROWTH_ROUNDS, Uncertainty};
 

@@ -17,7 +17,8 @@ use crate::timed::TimedPath;
 use ppide_geometry::{DVec2, Workspace, World};
 use ppide_motion::MovingObstacle;
 use ppide_sipp::{
-    Among, Bounds, Field, Frame, Guide, Lattice, Moves, Need, Outcome, Target, samples, search,
+    Among, Bounds, Field, Frame, Guide, Lattice, Moves, Need, SearchOutcome, Target, samples,
+    search,
 };
 
 /// Lattice cells along the lookahead's reach (v0 × lookahead): the lattice spacing scales with
@@ -251,7 +252,7 @@ pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Plan
         guide,
     };
     let (outcome, expansions) = search(&mut field, &lattice, q.speed, bounds, target);
-    let Outcome::Found(hops, estimate) = outcome else {
+    let SearchOutcome::Found(hops, estimate) = outcome else {
         return straight;
     };
     let at_goal = hops.last().is_some_and(|h| h.vertex == lattice.goal());
@@ -287,7 +288,7 @@ mod tests {
     #[test]
     fn the_guide_estimates_as_the_crow_flies_and_finishes_in_sight() {
         let ws = Workspace::new(v(0., 0.), v(20., 20.)).unwrap();
-        let wall = Obstacle::Linear(Segment::new(v(10., 0.), v(10., 15.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(10., 0.), v(10., 15.)).unwrap());
         let world = World::new(ws, vec![wall]);
         let route = [v(2., 5.), v(10., 15.), v(18., 5.)];
         let g = RouteGuide::new(Some(&route), v(18., 5.), &world, 2.0);
@@ -304,7 +305,7 @@ mod tests {
         // A wall across the robot's line, sliding down through it from t = 0: the plan over
         // 4 s gets the robot as far toward the goal as it can while keeping clear.
         let ws = Workspace::new(v(0., 0.), v(40., 40.)).unwrap();
-        let wall = Obstacle::Linear(Segment::new(v(8., 22.), v(8., 30.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(8., 22.), v(8., 30.)).unwrap());
         let futures = [MovingObstacle::new(
             wall,
             Motion::new(Trajectory::Linear {

@@ -54,12 +54,12 @@ pub fn swept_through(o: &MovingObstacle, poses: &[Pose]) -> Obstacle {
     let next = poses[poses.len() - 1];
     let hull = convex_hull(pts);
     if let Some(p) = Polygon::hull_of(hull.clone()) {
-        return Obstacle::Planar(p);
+        return Obstacle::Polygon(p);
     }
     // All points on one line (a segment sliding along itself): the covering segment.
     match (hull.first(), hull.last()) {
         (Some(&a), Some(&b)) if a != b => Segment::new(a, b)
-            .map(Obstacle::Linear)
+            .map(Obstacle::Segment)
             .unwrap_or_else(|_| o.at_pose(next)),
         _ => o.at_pose(next),
     }
@@ -76,7 +76,7 @@ mod tests {
 
     #[test]
     fn swept_segment_covers_both_poses_and_between() {
-        let seg = Obstacle::Linear(Segment::new(v(0., 0.), v(0., 2.)).unwrap());
+        let seg = Obstacle::Segment(Segment::new(v(0., 0.), v(0., 2.)).unwrap());
         let o = MovingObstacle::new(
             seg,
             Motion::new(Trajectory::Linear {
@@ -84,7 +84,7 @@ mod tests {
             }),
         );
         let region = swept(&o, o.pose(0.0), o.pose(3.0));
-        let Obstacle::Planar(poly) = region else {
+        let Obstacle::Polygon(poly) = region else {
             panic!("a parallelogram")
         };
         assert_eq!(poly.vertices().len(), 4);
@@ -102,12 +102,12 @@ mod tests {
 
     #[test]
     fn a_full_turn_or_more_is_bounded_by_discs() {
-        let bar = Obstacle::Planar(
+        let bar = Obstacle::Polygon(
             Polygon::new(vec![v(-3., -0.1), v(3., -0.1), v(3., 0.1), v(-3., 0.1)]).unwrap(),
         );
         // Spinning a billion radians a second: the sweep must not sample every 15 degrees.
         let o = MovingObstacle::new(bar, Motion::new(Trajectory::Static).with_spin(1e9));
-        let Obstacle::Planar(region) = swept(&o, o.pose(0.0), o.pose(1.0)) else {
+        let Obstacle::Polygon(region) = swept(&o, o.pose(0.0), o.pose(1.0)) else {
             panic!("a polygon")
         };
         assert!(region.vertices().len() <= 2 * DISC_SIDES);
@@ -119,14 +119,14 @@ mod tests {
 
     #[test]
     fn swept_along_its_own_line_is_a_longer_segment() {
-        let seg = Obstacle::Linear(Segment::new(v(0., 0.), v(2., 0.)).unwrap());
+        let seg = Obstacle::Segment(Segment::new(v(0., 0.), v(2., 0.)).unwrap());
         let o = MovingObstacle::new(
             seg,
             Motion::new(Trajectory::Linear {
                 velocity: v(1., 0.),
             }),
         );
-        let Obstacle::Linear(s) = swept(&o, o.pose(0.0), o.pose(1.0)) else {
+        let Obstacle::Segment(s) = swept(&o, o.pose(0.0), o.pose(1.0)) else {
             panic!("a segment")
         };
         assert_eq!(*s.ends(), [v(0., 0.), v(3., 0.)]);

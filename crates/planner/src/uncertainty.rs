@@ -150,7 +150,7 @@ impl Uncertainty {
         leads: usize,
         round: f64,
     ) -> Result<Uncertainty, ConformalError> {
-        let prior = Prior::Linear {
+        let prior = Prior::Proportional {
             per_lead: ppide_predict::conformal::PRIOR_SPEED * round,
         };
         let mut turns = PredictionErrors::new(n, leads);

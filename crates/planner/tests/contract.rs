@@ -3,7 +3,7 @@
 
 use ppide_geometry::DVec2;
 use ppide_planner::{
-    Controller, ControllerInfo, Decision, Outcome, RoundRecord, Safety, TimedPath, Violation,
+    Controller, ControllerInfo, Decision, RoundRecord, RunOutcome, Safety, TimedPath, Violation,
     run_with,
 };
 use ppide_scene::{DynamicProblem, Scenario};
@@ -70,7 +70,7 @@ fn a_teleport_in_zero_time_fails_the_run() {
     let r = run_scripted(|t, pos| {
         TimedPath::from_samples(vec![(t, pos), (t, v(95., 50.)), (t + 1.0, v(95., 50.))])
     });
-    assert_eq!(r.outcome, Outcome::ContractViolation);
+    assert_eq!(r.outcome, RunOutcome::ContractViolation);
     assert_eq!(
         r.violation,
         Some(Violation::Teleport {
@@ -88,7 +88,7 @@ fn a_move_faster_than_v0_fails_the_run_in_the_round_it_happens() {
         let speed = if t < 2.0 { 3.0 } else { 4.0 };
         TimedPath::from_samples(vec![(t, pos), (t + 1.0, pos + v(speed, 0.))])
     });
-    assert_eq!(r.outcome, Outcome::ContractViolation);
+    assert_eq!(r.outcome, RunOutcome::ContractViolation);
     match r.violation {
         Some(Violation::TooFast {
             round: 2,
@@ -148,7 +148,7 @@ fn a_motion_starting_elsewhere_or_running_backwards_or_too_long_fails() {
 fn an_honest_controller_at_exactly_v0_arrives() {
     // Straight at v0, cut at the round's end: the harness accepts what interpolation rounds.
     let r = run_scripted(|t, pos| TimedPath::along(&[pos, v(95., 50.)], 3.0, t, t + 1.0));
-    assert_eq!(r.outcome, Outcome::Reached);
+    assert_eq!(r.outcome, RunOutcome::Reached);
     assert_eq!(r.violation, None);
     assert!((r.travel_time - 30.0).abs() < 1e-9, "{r:?}");
 }

@@ -12,7 +12,7 @@
 //! - [`Ar`]: least-squares linear autoregression with an intercept, exact for the paper's
 //!   three motions: the honest reference for what the networks should reach.
 //! - [`Cv`], [`Ca`], [`Last`]: constant velocity, constant acceleration, standing still.
-//! - [`Linear`]: a least-squares straight line through the whole history.
+//! - [`LeastSquares`]: a least-squares straight line through the whole history.
 //! - [`Increments`]: any of them applied to the steps of the series instead of its values.
 //!
 //! [`conformal`] turns any predictor's errors into calibrated prediction sets: per lead time,
@@ -46,7 +46,7 @@ pub use bp::{Bp, BpTraining, LmConfig, MAX_HISTORY, StopReason};
 pub use frame::{Framing, UnknownFraming};
 pub use increments::Increments;
 pub use rbf::{Rbf, SPREAD};
-pub use simple::{Ca, Cv, Last, Linear};
+pub use simple::{Ca, Cv, Last, LeastSquares};
 
 use std::fmt;
 
@@ -135,8 +135,8 @@ pub enum PredictorKind {
     Ca,
     /// [`Last`].
     Last,
-    /// [`Linear`].
-    Linear,
+    /// [`LeastSquares`].
+    LeastSquares,
 }
 
 impl PredictorKind {
@@ -148,7 +148,7 @@ impl PredictorKind {
         PredictorKind::Cv,
         PredictorKind::Ca,
         PredictorKind::Last,
-        PredictorKind::Linear,
+        PredictorKind::LeastSquares,
     ];
 
     /// The short name.
@@ -160,7 +160,7 @@ impl PredictorKind {
             PredictorKind::Cv => "cv",
             PredictorKind::Ca => "ca",
             PredictorKind::Last => "last",
-            PredictorKind::Linear => "linear",
+            PredictorKind::LeastSquares => "linear",
         }
     }
 
@@ -173,7 +173,7 @@ impl PredictorKind {
             PredictorKind::Cv => Box::new(Cv),
             PredictorKind::Ca => Box::new(Ca),
             PredictorKind::Last => Box::new(Last),
-            PredictorKind::Linear => Box::new(Linear),
+            PredictorKind::LeastSquares => Box::new(LeastSquares),
         }
     }
 }

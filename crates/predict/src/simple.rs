@@ -19,7 +19,7 @@ pub struct Last;
 /// constant velocity; with more it averages the velocity over the whole history (Social GAN's
 /// "Linear" baseline).
 #[derive(Debug, Clone, Copy, Default)]
-pub struct Linear;
+pub struct LeastSquares;
 
 impl Predictor for Cv {
     fn name(&self) -> &'static str {
@@ -64,9 +64,9 @@ impl Predictor for Last {
     }
 }
 
-impl Predictor for Linear {
+impl Predictor for LeastSquares {
     fn name(&self) -> &'static str {
-        crate::PredictorKind::Linear.name()
+        crate::PredictorKind::LeastSquares.name()
     }
     fn predict(&mut self, h: &[f64], steps: usize) -> Result<Vec<f64>, PredictError> {
         check_steps(steps)?;
@@ -105,14 +105,17 @@ mod tests {
     #[test]
     fn linear_extends_the_least_squares_line() {
         // Through (0, 0), (1, 1), (2, 3): slope 1.5, line 4/3 + 1.5 (t - 1).
-        let p = Linear.predict(&[0.0, 1.0, 3.0], 2).unwrap();
+        let p = LeastSquares.predict(&[0.0, 1.0, 3.0], 2).unwrap();
         assert!((p[0] - 13.0 / 3.0).abs() < 1e-12, "{p:?}");
         assert!((p[1] - 35.0 / 6.0).abs() < 1e-12, "{p:?}");
         // Two samples: constant velocity.
-        assert_eq!(Linear.predict(&[2.0, 2.5], 2).unwrap(), vec![3.0, 3.5]);
+        assert_eq!(
+            LeastSquares.predict(&[2.0, 2.5], 2).unwrap(),
+            vec![3.0, 3.5]
+        );
         // Exact for a line, far from the origin.
         let h: Vec<f64> = (0..8).map(|t| 1e6 + 0.4 * t as f64).collect();
-        let p = Linear.predict(&h, 12).unwrap();
+        let p = LeastSquares.predict(&h, 12).unwrap();
         for (k, v) in p.iter().enumerate() {
             assert!((v - (1e6 + 0.4 * (8 + k) as f64)).abs() < 1e-6);
         }

@@ -3,7 +3,7 @@
 //! deterministic. Fixed seeds (ChaCha8), so `cargo test` gives the same result every run.
 
 use ppide_predict::conformal::{
-    Calibrator, Class, ConformalError, LeadTally, Pooling, PredictionSets, Prior, Settings,
+    Calibrator, Class, ConformalError, ConformalSettings, LeadTally, Pooling, PredictionSets, Prior,
 };
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -23,7 +23,7 @@ fn normal(rng: &mut ChaCha8Rng) -> f64 {
 /// Feeds a single calibrator `n` scores `score(t)`, each judged against the radius issued
 /// before it; returns the share covered.
 fn run_single(n: usize, mut score: impl FnMut(usize) -> f64) -> f64 {
-    let mut c = Calibrator::new(ALPHA, 1, &Prior::Linear { per_lead: 1.0 }).unwrap();
+    let mut c = Calibrator::new(ALPHA, 1, &Prior::Proportional { per_lead: 1.0 }).unwrap();
     let mut covered = 0;
     for t in 0..n {
         let issued = c.radius(1);
@@ -110,9 +110,16 @@ fn synthetic_run(pooling: Pooling, rounds: usize, seed: u64) -> (Vec<LeadTally>,
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let sigma: Vec<f64> = (0..n).map(|i| 0.02 + 0.03 * (i % 4) as f64).collect();
     let speed: Vec<f64> = (0..n).map(|i| 0.3 + 0.1 * i as f64).collect();
-    let prior = Prior::Linear { per_lead: 1.5 };
-    let mut sets =
-        PredictionSets::with(n, ALPHA, leads, &prior, Settings::default(), pooling).unwrap();
+    let prior = Prior::Proportional { per_lead: 1.5 };
+    let mut sets = PredictionSets::with(
+        n,
+        ALPHA,
+        leads,
+        &prior,
+        ConformalSettings::default(),
+        pooling,
+    )
+    .unwrap();
     let mut total = vec![LeadTally::default(); leads];
     let mut radii = Vec::new();
     for round in 0..rounds {
@@ -182,7 +189,7 @@ fn the_same_input_gives_the_same_bits() {
 
 #[test]
 fn an_absent_obstacle_is_not_scored_and_returns_new() {
-    let prior = Prior::Linear { per_lead: 1.0 };
+    let prior = Prior::Proportional { per_lead: 1.0 };
     let mut sets = PredictionSets::new(1, ALPHA, 2, &prior).unwrap();
     let here = [true];
     assert_eq!(sets.class(0), Some(Class::New));
@@ -205,7 +212,7 @@ fn an_absent_obstacle_is_not_scored_and_returns_new() {
 
 #[test]
 fn bad_arguments_are_typed_errors() {
-    let prior = Prior::Linear { per_lead: 1.0 };
+    let prior = Prior::Proportional { per_lead: 1.0 };
     assert_eq!(
         PredictionSets::new(2, 1.5, 3, &prior).err(),
         Some(ConformalError::Alpha(1.5))

@@ -116,7 +116,7 @@ fn bad_histories_are_typed_errors() {
         PredictorKind::Rbf,
         PredictorKind::Ar,
         PredictorKind::Cv,
-        PredictorKind::Linear,
+        PredictorKind::LeastSquares,
     ] {
         assert!(matches!(
             kind.build(&Settings::default()).predict(&[1.0], 1),
@@ -146,7 +146,10 @@ fn every_kind_is_found_by_its_name_and_builds_a_predictor_of_that_name() {
         assert_eq!(kind.to_string().parse::<PredictorKind>(), Ok(kind));
         assert_eq!(kind.build(&Settings::default()).name(), kind.name());
     }
-    assert_eq!("linear".parse::<PredictorKind>(), Ok(PredictorKind::Linear));
+    assert_eq!(
+        "linear".parse::<PredictorKind>(),
+        Ok(PredictorKind::LeastSquares)
+    );
     assert_eq!(
         "lstm".parse::<PredictorKind>().unwrap_err().to_string(),
         "unknown predictor `lstm`; one of bp, rbf, ar, cv, ca, last, linear"
@@ -159,7 +162,7 @@ fn every_kind_is_found_by_its_name_and_builds_a_predictor_of_that_name() {
 
 #[test]
 fn linear_predicts_uniform_motion_exactly_and_lags_on_acceleration() {
-    let mut lin = PredictorKind::Linear.build(&Settings::default());
+    let mut lin = PredictorKind::LeastSquares.build(&Settings::default());
     let p = lin.predict(&x1()[..8], 3).unwrap();
     for (k, v) in p.iter().enumerate() {
         assert!((v - x1()[8 + k]).abs() < 1e-12);

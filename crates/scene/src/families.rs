@@ -3,7 +3,7 @@
 //! workspace, and a long serpentine corridor.
 
 use crate::generate::{ATTEMPTS, GenError, round};
-use crate::model::{Kind, ObstacleSpec, Scenario, WorkspaceSpec};
+use crate::model::{ObstacleSpec, Scenario, ShapeKind, WorkspaceSpec};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::TAU;
@@ -103,7 +103,7 @@ pub fn corridor(walls: usize, size: f64) -> Result<Scenario, GenError> {
 
 fn polygon(vertices: Vec<[f64; 2]>) -> ObstacleSpec {
     ObstacleSpec {
-        kind: Kind::Polygon,
+        kind: ShapeKind::Polygon,
         vertices,
         motion: None,
         present: None,
@@ -148,7 +148,7 @@ mod tests {
         assert_eq!(s.to_json(), convex_field(300, 200.0, 3).unwrap().to_json());
         let p = s.validate().unwrap();
         for o in p.world.obstacles() {
-            let ppide_geometry::Obstacle::Planar(poly) = o else {
+            let ppide_geometry::Obstacle::Polygon(poly) = o else {
                 panic!("a segment")
             };
             let hull = ppide_geometry::convex_hull(poly.vertices().to_vec());

@@ -1,8 +1,8 @@
 //! Seeded random scenarios: the worlds of the paper's Table 3 experiments.
 
 use crate::model::{
-    AcceleratedSpec, CircularSpec, DEFAULT_ROUND, DEFAULT_SPEED, DEFAULT_TIME_LIMIT, Kind,
-    LinearSpec, MotionSpec, ObstacleSpec, RobotSpec, Scenario, ScenarioError, StaticSpec,
+    AcceleratedSpec, CircularSpec, DEFAULT_ROUND, DEFAULT_SPEED, DEFAULT_TIME_LIMIT, LinearSpec,
+    MotionSpec, ObstacleSpec, RobotSpec, Scenario, ScenarioError, ShapeKind, StaticSpec,
     WaypointsSpec, WorkspaceSpec,
 };
 use rand::{RngExt, SeedableRng};
@@ -183,7 +183,7 @@ pub fn star(vertices: usize, size: f64) -> Result<Scenario, GenError> {
         start: [r6(0.02 * size), c],
         goal: [r6(0.98 * size), c],
         obstacles: vec![ObstacleSpec {
-            kind: Kind::Polygon,
+            kind: ShapeKind::Polygon,
             vertices: pts,
             motion: None,
             present: None,
@@ -397,7 +397,7 @@ fn add_motions(rng: &mut ChaCha8Rng, s: &mut Scenario, discs: &[([f64; 2], f64)]
                 bounce: None,
             })
         };
-        if spec.kind == Kind::Polygon && max_speed > 0.0 && rng.random_bool(0.3) {
+        if spec.kind == ShapeKind::Polygon && max_speed > 0.0 && rng.random_bool(0.3) {
             // Spin so that no vertex moves faster than max_speed from the spin alone.
             let w = rng.random_range(0.2..1.0) * max_speed / r.max(1e-9);
             m.set_spin(r3(if rng.random_bool(0.5) { w } else { -w }));
@@ -418,7 +418,7 @@ fn shape(rng: &mut ChaCha8Rng, k: usize, c: [f64; 2], r: f64) -> ObstacleSpec {
     if k == 2 {
         let a = rng.random_range(0.0..TAU);
         return ObstacleSpec {
-            kind: Kind::Segment,
+            kind: ShapeKind::Segment,
             vertices: vec![at(a, r), at(a + std::f64::consts::PI, r)],
             motion: None,
             present: None,
@@ -444,7 +444,7 @@ fn shape(rng: &mut ChaCha8Rng, k: usize, c: [f64; 2], r: f64) -> ObstacleSpec {
         })
         .collect();
     ObstacleSpec {
-        kind: Kind::Polygon,
+        kind: ShapeKind::Polygon,
         vertices,
         motion: None,
         present: None,
@@ -498,14 +498,14 @@ mod tests {
     #[test]
     fn mix_has_segments_and_polygons() {
         let s = generate(&params(10, 50, 1)).unwrap();
-        assert!(s.obstacles.iter().any(|o| o.kind == Kind::Segment));
-        assert!(s.obstacles.iter().any(|o| o.kind == Kind::Polygon));
+        assert!(s.obstacles.iter().any(|o| o.kind == ShapeKind::Segment));
+        assert!(s.obstacles.iter().any(|o| o.kind == ShapeKind::Polygon));
     }
 
     #[test]
     fn polygon_scenes_and_the_star_validate() {
         let s = generate_polygons(&params(50, 250, 1)).unwrap();
-        assert!(s.obstacles.iter().all(|o| o.kind == Kind::Polygon));
+        assert!(s.obstacles.iter().all(|o| o.kind == ShapeKind::Polygon));
         assert_eq!(s.obstacles.len(), 50);
         let star = star(5000, 100.0).unwrap();
         assert_eq!(star.obstacles[0].vertices.len(), 5000);
@@ -516,7 +516,7 @@ mod tests {
                 .unwrap()
                 .obstacles
                 .iter()
-                .any(|o| o.kind == Kind::Segment)
+                .any(|o| o.kind == ShapeKind::Segment)
         );
     }
 

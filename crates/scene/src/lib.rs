@@ -45,6 +45,7 @@ pub use generate::{
 };
 pub use model::{
     AcceleratedSpec, CircularSpec, DEFAULT_ROUND, DEFAULT_SPEED, DEFAULT_TIME_LIMIT,
-    DynamicProblem, Kind, LinearSpec, MOTION_TYPES, MotionSpec, ObstacleSpec, Problem, RobotSpec,
-    Scenario, ScenarioError, StaticSpec, TrajectorySpec, UnknownKind, WaypointsSpec, WorkspaceSpec,
+    DynamicProblem, LinearSpec, MOTION_TYPES, MotionSpec, ObstacleSpec, Problem, RobotSpec,
+    Scenario, ScenarioError, ShapeKind, StaticSpec, TrajectorySpec, UnknownKind, WaypointsSpec,
+    WorkspaceSpec,
 };

@@ -28,33 +28,33 @@ pub struct WorkspaceSpec {
 /// The kind of an obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
-pub enum Kind {
+pub enum ShapeKind {
     /// A line segment (the paper's set L): exactly two vertices.
     Segment,
     /// A simple polygon (the paper's set S): three or more vertices.
     Polygon,
 }
 
-impl Kind {
+impl ShapeKind {
     /// Both kinds, in a fixed order.
-    pub const ALL: [Kind; 2] = [Kind::Segment, Kind::Polygon];
+    pub const ALL: [ShapeKind; 2] = [ShapeKind::Segment, ShapeKind::Polygon];
 
     /// The kind's name as the file writes it: `segment` or `polygon`.
     pub fn name(self) -> &'static str {
         match self {
-            Kind::Segment => "segment",
-            Kind::Polygon => "polygon",
+            ShapeKind::Segment => "segment",
+            ShapeKind::Polygon => "polygon",
         }
     }
 }
 
-impl fmt::Display for Kind {
+impl fmt::Display for ShapeKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
     }
 }
 
-/// A name that is not an obstacle kind's: the error of [`Kind`]'s `FromStr`.
+/// A name that is not an obstacle kind's: the error of [`ShapeKind`]'s `FromStr`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct UnknownKind(pub String);
 
@@ -70,10 +70,10 @@ impl fmt::Display for UnknownKind {
 
 impl std::error::Error for UnknownKind {}
 
-impl std::str::FromStr for Kind {
+impl std::str::FromStr for ShapeKind {
     type Err = UnknownKind;
-    fn from_str(s: &str) -> Result<Kind, UnknownKind> {
-        Kind::ALL
+    fn from_str(s: &str) -> Result<ShapeKind, UnknownKind> {
+        ShapeKind::ALL
             .into_iter()
             .find(|k| k.name() == s)
             .ok_or_else(|| UnknownKind(s.to_string()))
@@ -85,7 +85,7 @@ impl std::str::FromStr for Kind {
 #[serde(deny_unknown_fields)]
 pub struct ObstacleSpec {
     /// Segment or polygon.
-    pub kind: Kind,
+    pub kind: ShapeKind,
     /// The vertices, in order (either orientation for polygons): the pose at t = 0 (for a
     /// `trajectory` motion: the shape, moved so that its reference point follows the samples).
     pub vertices: Vec<[f64; 2]>,
@@ -416,13 +416,13 @@ mod tests {
 
     #[test]
     fn kind_names_are_the_files_names() {
-        for kind in Kind::ALL {
+        for kind in ShapeKind::ALL {
             let json = serde_json::to_string(&kind).unwrap();
             assert_eq!(json, format!("\"{kind}\""));
-            assert_eq!(serde_json::from_str::<Kind>(&json).unwrap(), kind);
-            assert_eq!(kind.name().parse::<Kind>(), Ok(kind));
+            assert_eq!(serde_json::from_str::<ShapeKind>(&json).unwrap(), kind);
+            assert_eq!(kind.name().parse::<ShapeKind>(), Ok(kind));
         }
-        assert!("circle".parse::<Kind>().is_err());
+        assert!("circle".parse::<ShapeKind>().is_err());
     }
 
     #[test]

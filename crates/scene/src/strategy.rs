@@ -17,9 +17,9 @@ fn build(raw: Vec<Vec<(f64, f64)>>) -> World {
         .filter_map(|pts| {
             let pts: Vec<DVec2> = pts.into_iter().map(|(x, y)| DVec2::new(x, y)).collect();
             if pts.len() == 2 {
-                Segment::new(pts[0], pts[1]).ok().map(Obstacle::Linear)
+                Segment::new(pts[0], pts[1]).ok().map(Obstacle::Segment)
             } else {
-                Polygon::new(pts).ok().map(Obstacle::Planar)
+                Polygon::new(pts).ok().map(Obstacle::Polygon)
             }
         })
         .collect();

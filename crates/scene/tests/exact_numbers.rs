@@ -1,7 +1,7 @@
 //! Numbers come back exactly: what serde_json, Python or JavaScript write (the shortest
 //! round-trip form, up to 17 digits) parses to the same double, bit for bit.
 
-use ppide_scene::{Kind, ObstacleSpec, Scenario, WorkspaceSpec};
+use ppide_scene::{ObstacleSpec, Scenario, ShapeKind, WorkspaceSpec};
 use proptest::prelude::*;
 
 fn any_finite() -> impl Strategy<Value = f64> {
@@ -24,7 +24,7 @@ proptest! {
             workspace: WorkspaceSpec { min: start, max: goal },
             start,
             goal,
-            obstacles: vec![ObstacleSpec { kind: Kind::Polygon, vertices, motion: None, present: None }],
+            obstacles: vec![ObstacleSpec { kind: ShapeKind::Polygon, vertices, motion: None, present: None }],
             robot: None,
             round: Some(round),
             time_limit: None,

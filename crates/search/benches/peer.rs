@@ -85,8 +85,8 @@ const SEGMENT_HALF_WIDTH: f64 = 0.0005;
 /// An obstacle's outline for polyanya: a polygon as it is, a segment as a thin rectangle.
 fn outline(o: &Obstacle) -> Vec<Vec2> {
     match o {
-        Obstacle::Planar(p) => p.vertices().iter().map(|&x| v(x)).collect(),
-        Obstacle::Linear(s) => {
+        Obstacle::Polygon(p) => p.vertices().iter().map(|&x| v(x)).collect(),
+        Obstacle::Segment(s) => {
             let [a, b] = *s.ends();
             let n = (b - a).normalize().perp() * SEGMENT_HALF_WIDTH;
             [a + n, b + n, b - n, a - n].into_iter().map(v).collect()

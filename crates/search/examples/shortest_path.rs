@@ -15,7 +15,7 @@ fn main() {
         DVec2::new(60.0, 60.0),
     ])
     .expect("a simple polygon");
-    let world = World::new(ws, vec![Obstacle::Linear(wall), Obstacle::Planar(block)]);
+    let world = World::new(ws, vec![Obstacle::Segment(wall), Obstacle::Polygon(block)]);
     let (p, q) = (DVec2::new(5.0, 50.0), DVec2::new(95.0, 50.0));
 
     let planners: [&dyn Planner; 3] = [

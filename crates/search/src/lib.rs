@@ -14,7 +14,7 @@
 //!
 //! let ws = Workspace::new(DVec2::ZERO, DVec2::splat(100.0)).unwrap();
 //! let wall = Segment::new(DVec2::new(40.0, 20.0), DVec2::new(40.0, 60.0)).unwrap();
-//! let world = World::new(ws, vec![Obstacle::Linear(wall)]);
+//! let world = World::new(ws, vec![Obstacle::Segment(wall)]);
 //! let (p, q) = (DVec2::new(5.0, 50.0), DVec2::new(95.0, 50.0));
 //!
 //! let best = Visgraph.plan(&world, p, q).unwrap();

@@ -310,7 +310,7 @@ impl Ctx<'_> {
         for (_, i, h, entry_edge) in cut_obstacles(w, p, q) {
             match &w.obstacles()[i] {
                 // Steps 6-19.
-                Obstacle::Linear(s) => {
+                Obstacle::Segment(s) => {
                     let [a, b] = *s.ends();
                     let (left, right) = if lateral(p, q, a) >= lateral(p, q, b) {
                         (a, b)
@@ -324,7 +324,7 @@ impl Ctx<'_> {
                     }
                 }
                 // Steps 20-42.
-                Obstacle::Planar(poly) => {
+                Obstacle::Polygon(poly) => {
                     for side in sides.iter_mut() {
                         if !side.done {
                             side.around_polygon(w, memo, poly, (p, q), (h, entry_edge));

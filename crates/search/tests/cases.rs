@@ -9,10 +9,10 @@ fn v(x: f64, y: f64) -> DVec2 {
     DVec2::new(x, y)
 }
 fn seg(a: (f64, f64), b: (f64, f64)) -> Obstacle {
-    Obstacle::Linear(Segment::new(v(a.0, a.1), v(b.0, b.1)).unwrap())
+    Obstacle::Segment(Segment::new(v(a.0, a.1), v(b.0, b.1)).unwrap())
 }
 fn poly(pts: &[(f64, f64)]) -> Obstacle {
-    Obstacle::Planar(Polygon::new(pts.iter().map(|&(x, y)| v(x, y)).collect()).unwrap())
+    Obstacle::Polygon(Polygon::new(pts.iter().map(|&(x, y)| v(x, y)).collect()).unwrap())
 }
 fn world(obs: Vec<Obstacle>) -> World {
     World::new(Workspace::new(v(0., 0.), v(100., 100.)).unwrap(), obs)

@@ -129,7 +129,7 @@ impl Body {
                     (a, d, 1.0 / d.length_squared())
                 })
                 .collect(),
-            polygon: matches!(base, Obstacle::Planar(_)),
+            polygon: matches!(base, Obstacle::Polygon(_)),
             origin: o.origin(),
             vmax: o.max_vertex_speed(t0, t0 + horizon),
             t0,
@@ -512,7 +512,7 @@ mod tests {
     fn a_growing_need_blocks_a_static_obstacle_from_when_it_reaches_it() {
         // A wall 1 m away; the need grows from 0.5 m at τ = 0 to 1.5 m at τ = 2: it reaches
         // 1 m at τ = 1, and the point stays blocked from then on.
-        let wall = Obstacle::Linear(Segment::new(v(1., -5.), v(1., 5.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(1., -5.), v(1., 5.)).unwrap());
         let o = MovingObstacle::new(wall, Motion::new(Trajectory::Static));
         let body = Body::new(&o, 0.0, 10.0);
         let need = Need::through(&[(0.0, 0.5), (2.0, 1.5)]).unwrap();
@@ -558,7 +558,7 @@ mod tests {
 
     fn wall_moving_right() -> MovingObstacle {
         // A vertical wall at x = 0 (y from 0 to 10) moving right at 1 m/s.
-        let wall = Obstacle::Linear(Segment::new(v(0., 0.), v(0., 10.)).unwrap());
+        let wall = Obstacle::Segment(Segment::new(v(0., 0.), v(0., 10.)).unwrap());
         MovingObstacle::new(
             wall,
             Motion::new(Trajectory::Linear {
@@ -612,7 +612,7 @@ mod tests {
 
     #[test]
     fn a_spinning_bar_blocks_a_nearby_point_twice_a_turn() {
-        let bar = Obstacle::Planar(
+        let bar = Obstacle::Polygon(
             Polygon::new(vec![v(-3., -0.1), v(3., -0.1), v(3., 0.1), v(-3., 0.1)]).unwrap(),
         );
         let o = MovingObstacle::new(bar, Motion::new(Trajectory::Static).with_spin(1.0));

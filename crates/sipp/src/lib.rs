@@ -19,11 +19,11 @@
 //! ```
 //! use ppide_geometry::{DVec2, Obstacle, Segment, Workspace};
 //! use ppide_motion::{Motion, MovingObstacle, Trajectory};
-//! use ppide_sipp::{Bounds, Field, Frame, Lattice, Moves, Need, Outcome, Target, search};
+//! use ppide_sipp::{Bounds, Field, Frame, Lattice, Moves, Need, SearchOutcome, Target, search};
 //!
 //! // A wall sliding down across the straight line from (1, 5) to (9, 5) at 1 m/s.
 //! let ws = Workspace::new(DVec2::ZERO, DVec2::splat(10.0)).unwrap();
-//! let wall = Obstacle::Linear(Segment::new(DVec2::new(5.0, 6.0), DVec2::new(5.0, 9.0)).unwrap());
+//! let wall = Obstacle::Segment(Segment::new(DVec2::new(5.0, 6.0), DVec2::new(5.0, 9.0)).unwrap());
 //! let obstacles = [MovingObstacle::new(
 //!     wall,
 //!     Motion::new(Trajectory::Linear { velocity: DVec2::new(0.0, -1.0) }),
@@ -41,7 +41,7 @@
 //!     weight: 1.0,
 //! };
 //! let (outcome, _) = search(&mut field, &lattice, 2.0, bounds, Target::Goal);
-//! let Outcome::Found(hops, arrival) = outcome else { panic!("{outcome:?}") };
+//! let SearchOutcome::Found(hops, arrival) = outcome else { panic!("{outcome:?}") };
 //! assert_eq!(hops.last().unwrap().vertex, lattice.goal());
 //! // Never sooner than the straight line at v0.
 //! assert!(arrival >= 8.0 / 2.0);
@@ -56,7 +56,7 @@ mod shorten;
 
 pub use field::{BLOCK, Field, Frame, MAX_STEPS, Need, QUANTUM, Span, clear};
 pub use lattice::{Lattice, Moves, Vertex};
-pub use search::{Bounds, Guide, Hop, JOIN_STEP, MAX_JOIN_TRIALS, Outcome, Target, search};
+pub use search::{Bounds, Guide, Hop, JOIN_STEP, MAX_JOIN_TRIALS, SearchOutcome, Target, search};
 pub use shorten::{Among, LOOKAHEAD, shorten};
 
 use ppide_geometry::DVec2;

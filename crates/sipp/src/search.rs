@@ -55,7 +55,7 @@ pub enum Target<'g> {
 
 /// How a search ended.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Outcome {
+pub enum SearchOutcome {
     /// The vertices passed, with the time the robot leaves the previous one and the time it
     /// arrives (the start's arrival is 0). To a horizon, the robot then waits at the last one
     /// until the horizon (unless it is the goal); the estimated arrival is given.
@@ -180,7 +180,7 @@ pub fn search(
     speed: f64,
     bounds: Bounds,
     target: Target<'_>,
-) -> (Outcome, usize) {
+) -> (SearchOutcome, usize) {
     let aim = Aim::new(target, lattice, speed, &bounds);
     // The heuristic of each vertex, computed once (a guide's estimate is not free).
     let mut cache = vec![f64::NAN; lattice.vertices()];
@@ -193,7 +193,7 @@ pub fn search(
     };
     let (s0, spans) = field.safe(lattice.start());
     if spans.first().is_none_or(|s| s.0 > 0.0) {
-        return (Outcome::StartBlocked, 0);
+        return (SearchOutcome::StartBlocked, 0);
     }
     let mut book = Book::default();
     book.grow(field.states());
@@ -210,7 +210,7 @@ pub fn search(
                 continue;
             }
             return (
-                Outcome::Found(unwind(field, &book, s), f64::from_bits(f)),
+                SearchOutcome::Found(unwind(field, &book, s), f64::from_bits(f)),
                 expansions,
             );
         }
@@ -220,12 +220,12 @@ pub fn search(
         }
         expansions += 1;
         if expansions > bounds.max_expansions || field.states() > bounds.max_states {
-            return (Outcome::Limit, expansions);
+            return (SearchOutcome::Limit, expansions);
         }
         let v = field.owner(s);
         let g = book.g[s as usize];
         if v == lattice.goal() {
-            return (Outcome::Found(unwind(field, &book, s), g), expansions);
+            return (SearchOutcome::Found(unwind(field, &book, s), g), expansions);
         }
         if let Target::Horizon { at, .. } = target
             && field.interval(s).1 >= field.horizon()
@@ -251,7 +251,7 @@ pub fn search(
             }
         }
     }
-    (Outcome::Exhausted, expansions)
+    (SearchOutcome::Exhausted, expansions)
 }
 
 /// A plan ending at state `s` at the horizon was queued with only a lower bound on its cost:

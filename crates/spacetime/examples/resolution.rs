@@ -13,7 +13,7 @@
 
 use ppide_planner::bench::{SETUP, scene};
 use ppide_scene::{DynamicProblem, Scenario};
-use ppide_spacetime::{CLEARANCE_SLACK, Moves, Settings, plan};
+use ppide_spacetime::{CLEARANCE_SLACK, Moves, ReferenceSettings, plan};
 use rayon::prelude::*;
 
 const SETTINGS: [(f64, Moves); 4] = [
@@ -23,8 +23,8 @@ const SETTINGS: [(f64, Moves); 4] = [
     (0.125, Moves::Eight),
 ];
 
-fn settings(cell: f64, moves: Moves) -> Settings {
-    Settings {
+fn settings(cell: f64, moves: Moves) -> ReferenceSettings {
+    ReferenceSettings {
         margin: 0.0,
         cell: Some(cell),
         moves,

@@ -2,7 +2,7 @@
 //! planner's runs are than the reference's, and how many of its collisions could have been
 //! avoided.
 
-use crate::{ReferenceRun, Settings, reference_run_with};
+use crate::{ReferenceRun, ReferenceSettings, reference_run_with};
 use ppide_planner::bench::{BatchRun, Setup, scene};
 use ppide_planner::median;
 use ppide_scene::GenError;
@@ -53,7 +53,7 @@ pub fn reference_batch(
     seed: u64,
     (obstacles, vertices): (usize, usize),
     setup: Setup,
-    settings: &Settings,
+    settings: &ReferenceSettings,
     tick: &(dyn Fn() + Sync),
 ) -> Result<Vec<SeededReference>, GenError> {
     (seed..seed + sims)

@@ -3,7 +3,7 @@
 //! and traced exactly like PPIDE's.
 
 use crate::trajectory::round_motion;
-use crate::{NoTrajectory, Plan, Settings, plan};
+use crate::{NoTrajectory, ReferencePlan, ReferenceSettings, plan};
 use ppide_geometry::DVec2;
 use ppide_planner::{
     Controller, ControllerInfo, Decision, RoundRecord, RunReport, Safety, TimedPath, Trace,
@@ -16,7 +16,7 @@ use std::time::Instant;
 /// The controller: one per run. Without a trajectory it stands still and says the run is
 /// hopeless, so the harness stops after one round (`reached` false).
 pub struct Reference {
-    outcome: Result<Plan, NoTrajectory>,
+    outcome: Result<ReferencePlan, NoTrajectory>,
     margin: f64,
     plan_micros: f64,
     rounds: usize,
@@ -24,7 +24,7 @@ pub struct Reference {
 
 impl Reference {
     /// Plans the problem (the compute time is reported in the first round).
-    pub fn new(problem: &DynamicProblem, settings: &Settings) -> Reference {
+    pub fn new(problem: &DynamicProblem, settings: &ReferenceSettings) -> Reference {
         let clock = Instant::now();
         let outcome = plan(problem, settings);
         Reference {
@@ -36,7 +36,7 @@ impl Reference {
     }
 
     /// The planned trajectory, or why there is none.
-    pub fn outcome(&self) -> Result<&Plan, &NoTrajectory> {
+    pub fn outcome(&self) -> Result<&ReferencePlan, &NoTrajectory> {
         self.outcome.as_ref()
     }
 
@@ -115,7 +115,7 @@ pub struct ReferenceRun {
     /// The planning compute time, µs (also the report's `plan_micros`).
     pub plan_micros: f64,
     /// What the search did, when it ran.
-    pub stats: Option<crate::Stats>,
+    pub stats: Option<crate::ReferenceStats>,
 }
 
 impl ReferenceRun {
@@ -129,13 +129,13 @@ impl ReferenceRun {
 /// The reference with the default settings and `margin` (0 for the judge's rules alone),
 /// run through the harness.
 pub fn reference_run(problem: &DynamicProblem, margin: f64) -> ReferenceRun {
-    reference_run_with(problem, &Settings::with_margin(margin), false).0
+    reference_run_with(problem, &ReferenceSettings::with_margin(margin), false).0
 }
 
 /// The reference with any settings, run through the harness; with `trace`, every round too.
 pub fn reference_run_with(
     problem: &DynamicProblem,
-    settings: &Settings,
+    settings: &ReferenceSettings,
     trace: bool,
 ) -> (ReferenceRun, Option<Trace>) {
     let mut controller = Reference::new(problem, settings);

@@ -8,7 +8,7 @@
 //! traced exactly like theirs.
 //!
 //! The search is safe interval path planning (SIPP, Phillips and Likhachev 2011) on a lattice
-//! of [`Settings::cell`] metres (default: the workspace's longer side / 400, 0.25 m on Table
+//! of [`ReferenceSettings::cell`] metres (default: the workspace's longer side / 400, 0.25 m on Table
 //! 3's 100 m scenes), 16-connected by default ([`Moves`]), with the exact start and goal joined
 //! to the lattice points near them. The robot moves at v0 along edges and may wait at any
 //! vertex for any real time. A lattice point is safe when every obstacle is at least the
@@ -19,18 +19,18 @@
 //! checked continuously. SIPP returns the earliest arrival on the lattice under these rules. A
 //! greedy any-angle pass (`shorten`) then straightens it wherever the continuous check allows,
 //! never arriving anywhere later than the lattice trajectory, so the arrival only improves
-//! ([`Plan::lattice_arrival`] keeps the lattice's). The trajectory returned has passed the
+//! ([`ReferencePlan::lattice_arrival`] keeps the lattice's). The trajectory returned has passed the
 //! collision judge round by round, exactly as the harness will execute it. How far above the
 //! continuous optimum it can be is measured in docs/reference.md.
 //!
-//! - [`plan`]: the trajectory ([`Plan`]) or why there is none ([`NoTrajectory`]).
+//! - [`plan`]: the trajectory ([`ReferencePlan`]) or why there is none ([`NoTrajectory`]).
 //! - [`Reference`]: the controller that replays it; [`reference_run`] runs it in the harness.
 //! - [`reference_batch`] and [`compare`]: the reference on Table 3's scenes and the yardstick
 //!   figures (time ratios, collisions in avoidable runs) for `ppide bench --reference`.
 //!
 //! ```
 //! use ppide_scene::Scenario;
-//! use ppide_spacetime::{Settings, plan, reference_run};
+//! use ppide_spacetime::{ReferenceSettings, plan, reference_run};
 //!
 //! // A wall sweeping down across the robot's straight line just as the robot gets there.
 //! let scenario = Scenario::from_json(r#"{
@@ -39,7 +39,7 @@
 //!                  "motion": {"type": "linear", "velocity": [0, -1]}}]
 //! }"#).unwrap();
 //! let problem = scenario.validate_dynamic().unwrap();
-//! let found = plan(&problem, &Settings::default()).unwrap();
+//! let found = plan(&problem, &ReferenceSettings::default()).unwrap();
 //! // Never faster than the straight line at v0, never slower than the lattice's optimum.
 //! assert!(36.0 / 3.0 <= found.arrival && found.arrival <= found.lattice_arrival);
 //! let run = reference_run(&problem, 0.0);
@@ -95,7 +95,7 @@ pub const MIN_FIRST_HORIZON: f64 = 30.0;
 
 /// How the reference plans.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Settings {
+pub struct ReferenceSettings {
     /// Clearance beyond the robot's radius, m (0: collision-free by the judge's rules only).
     pub margin: f64,
     /// Lattice spacing, m (`None`: the workspace's longer side / [`DEFAULT_CELLS_PER_SIDE`]).
@@ -104,9 +104,9 @@ pub struct Settings {
     pub moves: Moves,
 }
 
-impl Default for Settings {
-    fn default() -> Settings {
-        Settings {
+impl Default for ReferenceSettings {
+    fn default() -> ReferenceSettings {
+        ReferenceSettings {
             margin: 0.0,
             cell: None,
             moves: Moves::Sixteen,
@@ -114,12 +114,12 @@ impl Default for Settings {
     }
 }
 
-impl Settings {
+impl ReferenceSettings {
     /// The default settings with a margin.
-    pub fn with_margin(margin: f64) -> Settings {
-        Settings {
+    pub fn with_margin(margin: f64) -> ReferenceSettings {
+        ReferenceSettings {
             margin,
-            ..Settings::default()
+            ..ReferenceSettings::default()
         }
     }
 
@@ -140,7 +140,7 @@ impl Settings {
 
 /// A planned trajectory.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Plan {
+pub struct ReferencePlan {
     /// From (0, start) to (arrival, goal), at most v0 between samples, waiting where two
     /// samples share a position.
     pub motion: TimedPath,
@@ -149,12 +149,12 @@ pub struct Plan {
     /// When the lattice trajectory, before the any-angle pass, reaches it, s.
     pub lattice_arrival: f64,
     /// What the search did.
-    pub stats: Stats,
+    pub stats: ReferenceStats,
 }
 
 /// What a search did.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Stats {
+pub struct ReferenceStats {
     /// The lattice spacing, m.
     pub cell: f64,
     /// The moves.
@@ -236,9 +236,12 @@ impl std::error::Error for NoTrajectory {}
 
 /// The earliest-arrival collision-free trajectory from the start to the goal, among the true
 /// obstacle motions, on the lattice.
-pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTrajectory> {
+pub fn plan(
+    problem: &DynamicProblem,
+    settings: &ReferenceSettings,
+) -> Result<ReferencePlan, NoTrajectory> {
     let cell = settings.cell_on(&problem.workspace);
-    let mut stats = Stats {
+    let mut stats = ReferenceStats {
         cell,
         moves: settings.moves,
         horizon: 0.0,
@@ -247,7 +250,7 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
         queries: 0,
     };
     if problem.start == problem.goal {
-        return Ok(Plan {
+        return Ok(ReferencePlan {
             motion: TimedPath::from_samples(vec![(0.0, problem.start)]),
             arrival: 0.0,
             lattice_arrival: 0.0,
@@ -291,17 +294,19 @@ pub fn plan(problem: &DynamicProblem, settings: &Settings) -> Result<Plan, NoTra
         stats.states = field.states();
         stats.queries += field.queries;
         match outcome {
-            ppide_sipp::Outcome::Found(hops, _) => {
+            ppide_sipp::SearchOutcome::Found(hops, _) => {
                 return finish(problem, &lattice, &hops, &needs, stats);
             }
-            ppide_sipp::Outcome::StartBlocked => return Err(NoTrajectory::StartBlocked),
-            ppide_sipp::Outcome::Limit => return Err(NoTrajectory::WorkLimit { expansions }),
-            ppide_sipp::Outcome::Exhausted if horizon >= problem.time_limit => {
+            ppide_sipp::SearchOutcome::StartBlocked => return Err(NoTrajectory::StartBlocked),
+            ppide_sipp::SearchOutcome::Limit => return Err(NoTrajectory::WorkLimit { expansions }),
+            ppide_sipp::SearchOutcome::Exhausted if horizon >= problem.time_limit => {
                 return Err(NoTrajectory::Unreachable {
                     time_limit: problem.time_limit,
                 });
             }
-            ppide_sipp::Outcome::Exhausted => horizon = (2.0 * horizon).min(problem.time_limit),
+            ppide_sipp::SearchOutcome::Exhausted => {
+                horizon = (2.0 * horizon).min(problem.time_limit)
+            }
         }
     }
 }
@@ -313,8 +318,8 @@ fn finish(
     lattice: &Lattice,
     hops: &[Hop],
     needs: &[Need],
-    stats: Stats,
-) -> Result<Plan, NoTrajectory> {
+    stats: ReferenceStats,
+) -> Result<ReferencePlan, NoTrajectory> {
     let coarse = ppide_sipp::samples(lattice, hops);
     let lattice_arrival = hops.last().map_or(0.0, |h| h.arrive);
     let among = Among {
@@ -328,7 +333,7 @@ fn finish(
     for s in [short, coarse] {
         match trajectory::verdict(problem, &s) {
             Verdict::Clear => {
-                return Ok(Plan {
+                return Ok(ReferencePlan {
                     arrival: s[s.len() - 1].0,
                     motion: TimedPath::from_samples(s),
                     lattice_arrival,

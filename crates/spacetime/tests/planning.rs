@@ -6,7 +6,9 @@ use ppide_geometry::DVec2;
 use ppide_planner::judge::judge;
 use ppide_planner::{Forecast, SimConfig, TimedPath, run};
 use ppide_scene::{DynamicProblem, GenParams, Scenario, generate};
-use ppide_spacetime::{Moves, NoTrajectory, Settings, plan, reference_run, reference_run_with};
+use ppide_spacetime::{
+    Moves, NoTrajectory, ReferenceSettings, plan, reference_run, reference_run_with,
+};
 use proptest::prelude::*;
 use std::sync::Arc;
 
@@ -57,7 +59,7 @@ fn never_slower_than_waiting_for_a_crossing_obstacle_then_driving_straight() {
         !collides(&p, &straight(wait)),
         "waiting {wait} s and driving straight is safe"
     );
-    let found = plan(&p, &Settings::default()).unwrap();
+    let found = plan(&p, &ReferenceSettings::default()).unwrap();
     assert!(
         found.arrival <= wait + 30.0,
         "{} > {}",
@@ -124,7 +126,7 @@ fn door(leaf_moves: bool) -> String {
 #[test]
 fn finds_the_trajectory_through_a_gap_that_opens_for_a_few_seconds() {
     let p = problem(&door(true));
-    let found = plan(&p, &Settings::default()).unwrap();
+    let found = plan(&p, &ReferenceSettings::default()).unwrap();
     // When the robot crosses x = 50.
     let s = found.motion.samples();
     let k = s.iter().position(|x| x.1.x > 50.0).unwrap();
@@ -144,7 +146,7 @@ fn finds_the_trajectory_through_a_gap_that_opens_for_a_few_seconds() {
     // With the leaf fixed the door never opens: no trajectory, and the run does not arrive.
     let shut = problem(&door(false));
     assert_eq!(
-        plan(&shut, &Settings::default()),
+        plan(&shut, &ReferenceSettings::default()),
         Err(NoTrajectory::Unreachable { time_limit: 100.0 })
     );
     let run = reference_run(&shut, 0.0);
@@ -161,9 +163,9 @@ fn a_free_straight_line_costs_no_more_than_the_lattice_directions_do() {
     for (moves, bound) in [(Moves::Eight, 1.0824), (Moves::Sixteen, 1.0275)] {
         let found = plan(
             &p,
-            &Settings {
+            &ReferenceSettings {
                 moves,
-                ..Settings::default()
+                ..ReferenceSettings::default()
             },
         )
         .unwrap();
@@ -191,9 +193,9 @@ fn the_start_and_goal_may_lie_closer_to_obstacles_than_the_lattice_keeps() {
             b = 15.0 + gap,
         ))
     };
-    let settings = Settings {
+    let settings = ReferenceSettings {
         cell: Some(0.25),
-        ..Settings::default()
+        ..ReferenceSettings::default()
     };
     let found = plan(&scene(0.1), &settings).unwrap();
     assert!(
@@ -213,9 +215,9 @@ fn the_start_and_goal_may_lie_closer_to_obstacles_than_the_lattice_keeps() {
 #[test]
 fn a_lattice_too_fine_for_the_workspace_is_refused() {
     let p = problem(CROSSING);
-    let settings = Settings {
+    let settings = ReferenceSettings {
         cell: Some(0.01),
-        ..Settings::default()
+        ..ReferenceSettings::default()
     };
     assert_eq!(
         plan(&p, &settings),
@@ -252,7 +254,7 @@ proptest! {
         eight in any::<bool>(),
     ) {
         let p = scene(seed, obstacles, size, speed, radius);
-        let settings = Settings {
+        let settings = ReferenceSettings {
             margin,
             cell: Some(size / 200.0),
             moves: if eight { Moves::Eight } else { Moves::Sixteen },

@@ -117,7 +117,7 @@ pub struct Collision {
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Outcome {
+pub enum RunOutcome {
     /// The robot reached the goal within the time limit.
     Reached,
     /// The controller found no path, and nothing could change before the time limit (every
@@ -130,27 +130,27 @@ pub enum Outcome {
     ContractViolation,
 }
 
-impl Outcome {
+impl RunOutcome {
     /// Every outcome, in a fixed order.
-    pub const ALL: [Outcome; 4] = [
-        Outcome::Reached,
-        Outcome::NoPath,
-        Outcome::TimeLimit,
-        Outcome::ContractViolation,
+    pub const ALL: [RunOutcome; 4] = [
+        RunOutcome::Reached,
+        RunOutcome::NoPath,
+        RunOutcome::TimeLimit,
+        RunOutcome::ContractViolation,
     ];
 
     /// The outcome's name, as in the JSON.
     pub fn name(self) -> &'static str {
         match self {
-            Outcome::Reached => "reached",
-            Outcome::NoPath => "no_path",
-            Outcome::TimeLimit => "time_limit",
-            Outcome::ContractViolation => "contract_violation",
+            RunOutcome::Reached => "reached",
+            RunOutcome::NoPath => "no_path",
+            RunOutcome::TimeLimit => "time_limit",
+            RunOutcome::ContractViolation => "contract_violation",
         }
     }
 }
 
-impl fmt::Display for Outcome {
+impl fmt::Display for RunOutcome {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
     }
@@ -270,7 +270,7 @@ pub struct RunReport {
     /// Whether the robot reached the goal within the time limit (`outcome` is `reached`).
     pub reached: bool,
     /// How the run ended.
-    pub outcome: Outcome,
+    pub outcome: RunOutcome,
     /// The controller's broken contract, when `outcome` is `contract_violation`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub violation: Option<Violation>,
@@ -411,10 +411,10 @@ mod tests {
 
     #[test]
     fn outcome_names_round_trip_through_json() {
-        for o in Outcome::ALL {
+        for o in RunOutcome::ALL {
             let json = serde_json::to_string(&o).unwrap();
             assert_eq!(json, format!("\"{o}\""));
-            assert_eq!(serde_json::from_str::<Outcome>(&json).unwrap(), o);
+            assert_eq!(serde_json::from_str::<RunOutcome>(&json).unwrap(), o);
         }
         let v = Violation::TooFast {
             round: 2,

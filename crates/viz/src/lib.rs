@@ -18,7 +18,7 @@
 //!
 //! let ws = Workspace::new(DVec2::ZERO, DVec2::splat(10.0)).unwrap();
 //! let wall = Segment::new(DVec2::new(5.0, 2.0), DVec2::new(5.0, 8.0)).unwrap();
-//! let world = World::new(ws, vec![Obstacle::Linear(wall)]);
+//! let world = World::new(ws, vec![Obstacle::Segment(wall)]);
 //! let path = vec![DVec2::new(1.0, 5.0), DVec2::new(5.0, 8.0), DVec2::new(9.0, 5.0)];
 //! let svg = plan_svg("demo", &world, path[0], path[2], &[PlannedPath { name: "visgraph".into(), path }]);
 //! assert!(svg.starts_with("<svg") && svg.contains("visgraph"));

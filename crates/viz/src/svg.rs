@@ -191,7 +191,7 @@ pub(crate) fn ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
 /// An obstacle as an SVG element with class `obstacle` (and `extra` attributes).
 pub(crate) fn obstacle_el(out: &mut String, f: &Frame, o: &Obstacle, index: usize, extra: &str) {
     match o {
-        Obstacle::Linear(s) => {
+        Obstacle::Segment(s) => {
             let [a, b] = *s.ends();
             let _ = write!(
                 out,
@@ -202,7 +202,7 @@ pub(crate) fn obstacle_el(out: &mut String, f: &Frame, o: &Obstacle, index: usiz
                 f.y(b.y)
             );
         }
-        Obstacle::Planar(p) => {
+        Obstacle::Polygon(p) => {
             let _ = write!(
                 out,
                 r##"<polygon class="obstacle polygon" data-index="{index}" points="{}" fill="#9a9a9a" stroke="#444" stroke-width="1" {extra}/>"##,
@@ -263,8 +263,8 @@ pub fn disc_plan_svg(
 fn grown_obstacles(out: &mut String, f: &Frame, grown: &World) {
     for (i, o) in grown.obstacles().iter().enumerate() {
         let pts: Vec<DVec2> = match o {
-            Obstacle::Linear(s) => s.ends().to_vec(),
-            Obstacle::Planar(p) => p.vertices().to_vec(),
+            Obstacle::Segment(s) => s.ends().to_vec(),
+            Obstacle::Polygon(p) => p.vertices().to_vec(),
         };
         let _ = write!(
             out,

@@ -17,8 +17,8 @@ fn small_world() -> World {
     World::new(
         Workspace::new(v(0., 0.), v(20., 10.)).unwrap(),
         vec![
-            Obstacle::Linear(Segment::new(v(6., 1.), v(6., 7.)).unwrap()),
-            Obstacle::Planar(
+            Obstacle::Segment(Segment::new(v(6., 1.), v(6., 7.)).unwrap()),
+            Obstacle::Polygon(
                 Polygon::new(vec![v(11., 3.), v(15., 3.), v(14., 8.), v(12., 8.)]).unwrap(),
             ),
         ],

@@ -35,7 +35,7 @@ pub(super) fn network_methods(kind: PredictorKind) -> Vec<Method> {
 pub fn fast_methods() -> Vec<Method> {
     let mut out: Vec<Method> = [
         PredictorKind::Cv,
-        PredictorKind::Linear,
+        PredictorKind::LeastSquares,
         PredictorKind::Last,
         PredictorKind::Ca,
     ]
@@ -44,7 +44,7 @@ pub fn fast_methods() -> Vec<Method> {
     .collect();
     out.push(Method {
         input: Input::Increments,
-        ..Method::new(PredictorKind::Linear)
+        ..Method::new(PredictorKind::LeastSquares)
     });
     out
 }
@@ -72,7 +72,7 @@ pub(super) fn history_methods() -> Vec<Method> {
     (2..=STANDARD.observed)
         .map(|k| Method {
             history: Some(k),
-            ..Method::new(PredictorKind::Linear)
+            ..Method::new(PredictorKind::LeastSquares)
         })
         .collect()
 }

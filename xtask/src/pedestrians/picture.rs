@@ -6,7 +6,7 @@ use super::*;
 pub(super) fn picture_methods() -> [Method; 3] {
     [
         Method::new(PredictorKind::Cv),
-        Method::new(PredictorKind::Linear),
+        Method::new(PredictorKind::LeastSquares),
         Method {
             input: Input::Increments,
             ..Method::new(PredictorKind::Bp)

@@ -200,7 +200,7 @@ pub(super) fn cv_against_published(out: &mut String, data: &[Benchmark], rows: &
         pub_avg.1
     );
     let sgan_cv = run_one(&Method::new(PredictorKind::Cv), data, true);
-    let sgan_lin = run_one(&Method::new(PredictorKind::Linear), data, true);
+    let sgan_lin = run_one(&Method::new(PredictorKind::LeastSquares), data, true);
     let _ = writeln!(
         out,
         "\nThey reproduce only without Social GAN's two-pedestrian filter: with it, `cv` scores \

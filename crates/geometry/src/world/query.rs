@@ -30,7 +30,7 @@ impl World {
     /// Records the contacts of obstacle `i` at `x`; returns true when `x` is strictly inside it.
     pub(super) fn contacts_at(&self, i: usize, x: DVec2, out: &mut ContactList) -> bool {
         match &self.obstacles[i] {
-            Obstacle::Linear(s) => {
+            Obstacle::Segment(s) => {
                 let [a, b] = *s.ends();
                 if x == a {
                     out.push(Contact::Ray(Dir::Toward(b)));
@@ -42,8 +42,10 @@ impl World {
                 }
                 false
             }
-            Obstacle::Planar(poly) if self.grid.is_some() => self.polygon_contacts(i, poly, x, out),
-            Obstacle::Planar(poly) => match poly.contact_at(x) {
+            Obstacle::Polygon(poly) if self.grid.is_some() => {
+                self.polygon_contacts(i, poly, x, out)
+            }
+            Obstacle::Polygon(poly) => match poly.contact_at(x) {
                 Some(c) => {
                     out.push(c);
                     false
@@ -135,7 +137,7 @@ impl World {
             }
             // A polygon the segment never touches holds it wholly inside or wholly outside.
             if c.touches.len() == before
-                && let Obstacle::Planar(poly) = o
+                && let Obstacle::Polygon(poly) = o
                 && self.boxes[i].contains(p)
                 && poly.locate(p) == Location::Inside
             {
@@ -169,7 +171,7 @@ impl World {
         // A polygon the segment never touches holds it wholly inside or wholly outside.
         for &i in g.polygons_in(g.cell_of(p)) {
             let i = i as usize;
-            if let Obstacle::Planar(poly) = &self.obstacles[i]
+            if let Obstacle::Polygon(poly) = &self.obstacles[i]
                 && self.boxes[i].contains(p)
                 && !c.touches.iter().any(|t| t.1 == i)
                 && poly.locate(p) == Location::Inside

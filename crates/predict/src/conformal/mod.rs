@@ -32,7 +32,7 @@
 //! use ppide_predict::conformal::{Calibrator, Prior};
 //!
 //! // α = 0.05, leads 1 and 2, a prior of 0.5 m per round of lead.
-//! let mut c = Calibrator::new(0.05, 2, &Prior::Linear { per_lead: 0.5 }).unwrap();
+//! let mut c = Calibrator::new(0.05, 2, &Prior::Proportional { per_lead: 0.5 }).unwrap();
 //! assert_eq!((c.radius(1), c.radius(2)), (0.5, 1.0));
 //! for _ in 0..40 {
 //!     // A predictor off by 0.1 m at lead 1, every round.
@@ -63,7 +63,7 @@ pub const DEFAULT_GAMMA: f64 = 0.01;
 pub const DEFAULT_ALPHA: f64 = 0.05;
 
 /// The default prior's speed, m/s: before a lead has seen enough errors, its radius is the
-/// lead time at this speed (`Prior::Linear { per_lead: PRIOR_SPEED * round }`; chosen on
+/// lead time at this speed (`Prior::Proportional { per_lead: PRIOR_SPEED * round }`; chosen on
 /// held-out scenes: docs/coverage.md).
 pub const PRIOR_SPEED: f64 = 1.5;
 
@@ -167,7 +167,7 @@ impl std::error::Error for ConformalError {}
 pub enum Prior {
     /// r_k = k · `per_lead` (m): error growing linearly with the lead, as it does for an
     /// obstacle whose velocity is misjudged by `per_lead` per round.
-    Linear {
+    Proportional {
         /// Metres per round of lead.
         per_lead: f64,
     },
@@ -179,7 +179,7 @@ impl Prior {
     /// The prior's radius at `lead` (from 1), if it has one.
     fn radius(&self, lead: usize) -> Option<f64> {
         match self {
-            Prior::Linear { per_lead } => Some(lead as f64 * per_lead),
+            Prior::Proportional { per_lead } => Some(lead as f64 * per_lead),
             Prior::Radii(r) => r.get(lead - 1).copied(),
         }
     }
@@ -187,16 +187,16 @@ impl Prior {
 
 /// The tunable settings of a [`Calibrator`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Settings {
+pub struct ConformalSettings {
     /// The ACI learning rate γ (0: split conformal on the window, no adaptation).
     pub gamma: f64,
     /// Scores kept per lead.
     pub window: usize,
 }
 
-impl Default for Settings {
-    fn default() -> Settings {
-        Settings {
+impl Default for ConformalSettings {
+    fn default() -> ConformalSettings {
+        ConformalSettings {
             gamma: DEFAULT_GAMMA,
             window: SCORE_WINDOW,
         }
@@ -272,14 +272,14 @@ impl Window {
 #[derive(Debug, Clone)]
 pub struct Calibrator {
     alpha: f64,
-    settings: Settings,
+    settings: ConformalSettings,
     leads: Vec<Lead>,
 }
 
 impl Calibrator {
-    /// A calibrator for miscoverage `alpha`, leads 1..=`leads`, with the default [`Settings`].
+    /// A calibrator for miscoverage `alpha`, leads 1..=`leads`, with the default [`ConformalSettings`].
     pub fn new(alpha: f64, leads: usize, prior: &Prior) -> Result<Calibrator, ConformalError> {
-        Calibrator::with_settings(alpha, leads, prior, Settings::default())
+        Calibrator::with_settings(alpha, leads, prior, ConformalSettings::default())
     }
 
     /// The same with other settings.
@@ -287,7 +287,7 @@ impl Calibrator {
         alpha: f64,
         leads: usize,
         prior: &Prior,
-        settings: Settings,
+        settings: ConformalSettings,
     ) -> Result<Calibrator, ConformalError> {
         if !(alpha > 0.0 && alpha < 1.0) {
             return Err(ConformalError::Alpha(alpha));
@@ -448,7 +448,7 @@ mod tests {
             alpha,
             leads,
             &Prior::Radii(vec![prior; leads]),
-            Settings { gamma, window },
+            ConformalSettings { gamma, window },
         )
         .unwrap()
     }
@@ -537,7 +537,7 @@ mod tests {
 
     #[test]
     fn reset_returns_to_the_prior() {
-        let mut c = Calibrator::new(0.05, 3, &Prior::Linear { per_lead: 0.25 }).unwrap();
+        let mut c = Calibrator::new(0.05, 3, &Prior::Proportional { per_lead: 0.25 }).unwrap();
         for _ in 0..50 {
             let issued = c.radius(1);
             c.observe_error(1, 0.01, issued).unwrap();
@@ -550,8 +550,8 @@ mod tests {
 
     #[test]
     fn bad_parameters_are_typed_errors() {
-        let p = Prior::Linear { per_lead: 1.0 };
-        let s = Settings::default();
+        let p = Prior::Proportional { per_lead: 1.0 };
+        let s = ConformalSettings::default();
         let build = |a, k, p: &Prior, s| Calibrator::with_settings(a, k, p, s).err();
         assert_eq!(build(0.0, 1, &p, s), Some(ConformalError::Alpha(0.0)));
         assert_eq!(build(1.0, 1, &p, s), Some(ConformalError::Alpha(1.0)));
@@ -559,13 +559,13 @@ mod tests {
             build(f64::NAN, 1, &p, s),
             Some(ConformalError::Alpha(_))
         ));
-        let g = |gamma| Settings { gamma, ..s };
+        let g = |gamma| ConformalSettings { gamma, ..s };
         assert_eq!(build(0.1, 1, &p, g(1.0)), Some(ConformalError::Gamma(1.0)));
         assert_eq!(
             build(0.1, 1, &p, g(-0.1)),
             Some(ConformalError::Gamma(-0.1))
         );
-        let w = |window| Settings { window, ..s };
+        let w = |window| ConformalSettings { window, ..s };
         assert_eq!(build(0.1, 1, &p, w(0)), Some(ConformalError::Window(0)));
         let big = MAX_WINDOW + 1;
         assert_eq!(build(0.1, 1, &p, w(big)), Some(ConformalError::Window(big)));
@@ -574,7 +574,7 @@ mod tests {
         assert_eq!(build(0.1, many, &p, s), Some(ConformalError::Leads(many)));
         let short = Prior::Radii(vec![1.0]);
         assert_eq!(build(0.1, 2, &short, s), Some(ConformalError::Prior(2)));
-        let negative = Prior::Linear { per_lead: -1.0 };
+        let negative = Prior::Proportional { per_lead: -1.0 };
         assert_eq!(build(0.1, 2, &negative, s), Some(ConformalError::Prior(1)));
         let mut c = Calibrator::new(0.1, 2, &p).unwrap();
         let lead = |lead| ConformalError::Lead { lead, leads: 2 };

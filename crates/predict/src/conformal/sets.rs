@@ -11,7 +11,7 @@
 //! once has no velocity (every predictor falls back to standing still), and one whose last
 //! round was predicted well tends to be predicted well again.
 
-use super::{Calibrator, ConformalError, Prior, Settings, Window};
+use super::{Calibrator, ConformalError, ConformalSettings, Prior, Window};
 use std::collections::VecDeque;
 
 /// How the scores of different obstacles are pooled.
@@ -86,7 +86,7 @@ struct Track {
 /// use ppide_predict::conformal::{Prior, PredictionSets};
 ///
 /// // Two obstacles, α = 0.05, leads 1..=3, a prior of 1 m per round of lead.
-/// let mut sets = PredictionSets::new(2, 0.05, 3, &Prior::Linear { per_lead: 1.0 }).unwrap();
+/// let mut sets = PredictionSets::new(2, 0.05, 3, &Prior::Proportional { per_lead: 1.0 }).unwrap();
 /// for round in 0..60 {
 ///     let x = round as f64;
 ///     // Obstacle 0 walks 1 m a round; obstacle 1 stands; both are sensed exactly.
@@ -115,7 +115,7 @@ pub struct PredictionSets {
 
 impl PredictionSets {
     /// Sets for `obstacles` obstacles, miscoverage `alpha`, leads 1..=`leads`, pooled by
-    /// class, with the default [`Settings`].
+    /// class, with the default [`ConformalSettings`].
     pub fn new(
         obstacles: usize,
         alpha: f64,
@@ -127,7 +127,7 @@ impl PredictionSets {
             alpha,
             leads,
             prior,
-            Settings::default(),
+            ConformalSettings::default(),
             Pooling::default(),
         )
     }
@@ -138,7 +138,7 @@ impl PredictionSets {
         alpha: f64,
         leads: usize,
         prior: &Prior,
-        settings: Settings,
+        settings: ConformalSettings,
         pooling: Pooling,
     ) -> Result<PredictionSets, ConformalError> {
         let calibrator = Calibrator::with_settings(alpha, leads, prior, settings)?;

@@ -1,7 +1,7 @@
 //! From specs to geometry: an obstacle spec's shape, a motion spec's motion, and the moving
 //! obstacle they make.
 
-use super::{Kind, MotionSpec, ObstacleSpec, ScenarioError, v};
+use super::{MotionSpec, ObstacleSpec, ScenarioError, ShapeKind, v};
 use ppide_geometry::{DVec2, Obstacle, Polygon, Segment, ShapeError, Workspace};
 use ppide_motion::{Motion, MovingObstacle, Track, TrackError, Trajectory};
 
@@ -50,16 +50,16 @@ impl ObstacleSpec {
     pub(crate) fn build(&self) -> Result<Obstacle, SpecError> {
         let pts: Vec<DVec2> = self.vertices.iter().copied().map(v).collect();
         match self.kind {
-            Kind::Segment => {
+            ShapeKind::Segment => {
                 if pts.len() != 2 {
                     return Err(SpecError::Arity(pts.len()));
                 }
                 Segment::new(pts[0], pts[1])
-                    .map(Obstacle::Linear)
+                    .map(Obstacle::Segment)
                     .map_err(SpecError::Shape)
             }
-            Kind::Polygon => Polygon::new(pts)
-                .map(Obstacle::Planar)
+            ShapeKind::Polygon => Polygon::new(pts)
+                .map(Obstacle::Polygon)
                 .map_err(SpecError::Shape),
         }
     }

@@ -65,7 +65,7 @@ impl Visgraph {
     ///
     /// let ws = Workspace::new(DVec2::ZERO, DVec2::splat(100.0)).unwrap();
     /// let wall = Segment::new(DVec2::new(40.0, 20.0), DVec2::new(40.0, 60.0)).unwrap();
-    /// let world = World::new(ws, vec![Obstacle::Linear(wall)]);
+    /// let world = World::new(ws, vec![Obstacle::Segment(wall)]);
     /// let prepared = Visgraph::prepare(&world);
     /// assert_eq!((prepared.node_count(), prepared.edge_count()), (2, Some(1)));
     /// for y in [10.0, 50.0, 90.0] {
@@ -357,8 +357,8 @@ fn end_node(pos: DVec2) -> Node {
 /// The polygon edges beyond vertex k's two neighbours (none for a segment end).
 fn guards(o: &Obstacle, k: usize) -> [Option<(DVec2, DVec2)>; 2] {
     match o {
-        Obstacle::Linear(_) => [None, None],
-        Obstacle::Planar(p) => {
+        Obstacle::Segment(_) => [None, None],
+        Obstacle::Polygon(p) => {
             let vs = p.vertices();
             let n = vs.len();
             let at = |d: usize| vs[(k + d) % n];
