@@ -25,7 +25,8 @@ pub use published::published_cv;
 use ppide_geometry::DVec2;
 use ppide_pedestrians::{
     BENCHMARKS, Evaluation, Input, MAX_BYTES, MAX_LINES, MAX_RECORDINGS, MAX_WINDOWS, Method,
-    Protocol, Recording, SOCIAL_GAN, STANDARD, Track, evaluate, parse, predict_track, windows,
+    PedestrianWindow, Protocol, Recording, SOCIAL_GAN, STANDARD, evaluate, parse, predict_track,
+    windows,
 };
 use ppide_predict::{Framing, PredictorKind, Settings};
 use ppide_viz::Frame;
@@ -53,11 +54,11 @@ pub struct Benchmark {
     /// Its files in data/eth-ucy.
     pub files: &'static [&'static str],
     /// Windows under [`STANDARD`].
-    pub tracks: Vec<Track>,
+    pub tracks: Vec<PedestrianWindow>,
     /// Scenes (windows of frames) under [`STANDARD`].
     pub scenes: usize,
     /// Windows under [`SOCIAL_GAN`].
-    pub sgan_tracks: Vec<Track>,
+    pub sgan_tracks: Vec<PedestrianWindow>,
     /// Scenes under [`SOCIAL_GAN`].
     pub sgan_scenes: usize,
 }

@@ -1,6 +1,6 @@
 //! Predicting every window and scoring it: ADE and FDE.
 
-use crate::window::{Protocol, Track};
+use crate::window::{PedestrianWindow, Protocol};
 use ppide_predict::{Framing, Increments, PredictError, Predictor, PredictorKind, Settings};
 use std::fmt;
 use std::time::Instant;
@@ -235,7 +235,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// Deterministic but for `fit_micros`.
 pub fn evaluate(
     method: &Method,
-    tracks: &[Track],
+    tracks: &[PedestrianWindow],
     protocol: &Protocol,
 ) -> Result<Evaluation, EvalError> {
     if tracks.is_empty() {

@@ -9,7 +9,7 @@
 //!
 //! - [`parse`] reads a recording (lines of frame, pedestrian id, x, y) into a [`Recording`],
 //!   or a [`ParseError`] with the line number.
-//! - [`windows`] cuts recordings into [`Track`]s under a [`Protocol`] ([`STANDARD`], or
+//! - [`windows`] cuts recordings into [`PedestrianWindow`]s under a [`Protocol`] ([`STANDARD`], or
 //!   [`SOCIAL_GAN`] with its at-least-two-pedestrians filter).
 //! - [`evaluate`] runs a [`Method`] (a predictor, its settings, positions or increments) on
 //!   the tracks and returns an [`Evaluation`]: ADE, FDE, windows, fit time.
@@ -48,8 +48,8 @@ pub use eval::{EvalError, Evaluation, Input, Method, UnknownInput, evaluate, pre
 pub use import::{ImportError, ImportOptions, PEDESTRIAN_SIDES, SECONDS_PER_FRAME, import};
 pub use parse::{LineError, MAX_BYTES, MAX_LINES, Observation, ParseError, Recording, parse};
 pub use window::{
-    MAX_RECORDINGS, MAX_WINDOWS, Protocol, SOCIAL_GAN, STANDARD, Track, WindowError, Windows,
-    windows,
+    MAX_RECORDINGS, MAX_WINDOWS, PedestrianWindow, Protocol, SOCIAL_GAN, STANDARD, WindowError,
+    Windows, windows,
 };
 
 /// The five standard test sets of ETH/UCY and their files (in `data/eth-ucy/`); UNIV is two

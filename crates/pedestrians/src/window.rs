@@ -64,7 +64,7 @@ impl Protocol {
 
 /// One pedestrian over one window: `observed + predicted` consecutive positions.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Track {
+pub struct PedestrianWindow {
     /// Which of the recordings handed to [`windows`] it comes from (its index).
     pub recording: usize,
     /// The pedestrian.
@@ -79,7 +79,7 @@ pub struct Track {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Windows {
     /// Every pedestrian window, by recording, then first frame, then pedestrian id.
-    pub tracks: Vec<Track>,
+    pub tracks: Vec<PedestrianWindow>,
     /// How many windows of frames were kept (each holds `min_pedestrians` or more tracks).
     pub scenes: usize,
 }
@@ -190,7 +190,7 @@ pub fn windows(recordings: &[Recording], protocol: &Protocol) -> Result<Windows,
             out.scenes += 1;
             for id in ids {
                 let run = &runs[&id];
-                out.tracks.push(Track {
+                out.tracks.push(PedestrianWindow {
                     recording: r,
                     id,
                     first_frame,

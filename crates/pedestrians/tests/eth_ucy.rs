@@ -8,11 +8,14 @@
 //! 0.005 m).
 
 use ppide_pedestrians::{
-    BENCHMARKS, Method, Recording, SOCIAL_GAN, STANDARD, Track, evaluate, parse, windows,
+    BENCHMARKS, Method, PedestrianWindow, Recording, SOCIAL_GAN, STANDARD, evaluate, parse, windows,
 };
 use ppide_predict::PredictorKind;
 
-fn benchmark(files: &[&str], protocol: &ppide_pedestrians::Protocol) -> (Vec<Track>, usize) {
+fn benchmark(
+    files: &[&str],
+    protocol: &ppide_pedestrians::Protocol,
+) -> (Vec<PedestrianWindow>, usize) {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/eth-ucy");
     let recs: Vec<Recording> = files
         .iter()

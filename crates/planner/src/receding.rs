@@ -17,7 +17,7 @@ use crate::timed::TimedPath;
 use ppide_geometry::{DVec2, Workspace, World};
 use ppide_motion::MovingObstacle;
 use ppide_sipp::{
-    Among, Bounds, Field, Frame, Guide, Lattice, Moves, Need, SearchOutcome, Target, samples,
+    Among, Bounds, Field, FieldFrame, Guide, Lattice, Moves, Need, SearchOutcome, Target, samples,
     search,
 };
 
@@ -233,7 +233,7 @@ pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Plan
     let ceiling = straight.as_ref().map_or(ceiling, |s| s.estimate);
     // A move beyond the horizon, so that a vertex free at the horizon has an interval past it.
     let horizon = q.lookahead + lattice.longest_edge() / q.speed;
-    let frame = Frame {
+    let frame = FieldFrame {
         quantum: ROUND_QUANTUM,
         origin: q.t,
         horizon,

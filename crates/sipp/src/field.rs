@@ -300,7 +300,7 @@ pub struct Field<'a> {
 
 /// What a field is computed for.
 #[derive(Debug, Clone, Copy)]
-pub struct Frame {
+pub struct FieldFrame {
     /// The smallest spatial step of the stepping, m ([`QUANTUM`] for the reference): a blocked
     /// interval may be this much obstacle motion longer at each end than the truth, and a
     /// coarser quantum takes fewer distance queries.
@@ -321,7 +321,7 @@ impl<'a> Field<'a> {
         obstacles: &'a [MovingObstacle],
         needs: &'a [Need],
         lattice: &'a Lattice,
-        frame: Frame,
+        frame: FieldFrame,
     ) -> Field<'a> {
         let (nx, ny) = lattice.dims();
         let blocks_x = nx.div_ceil(BLOCK);
@@ -652,7 +652,7 @@ mod tests {
         let obstacles = [wall_moving_right()];
         // Need 0.5 - half an edge, so that a lattice point needs 0.5 m.
         let needs = [Need::constant(0.5 - 0.5 * lattice.longest_edge())];
-        let frame = Frame {
+        let frame = FieldFrame {
             quantum: QUANTUM,
             origin: 0.0,
             horizon: 30.0,

@@ -11,7 +11,7 @@
 //! - [`Lattice`]: points every `cell` metres, 8- or 16-connected ([`Moves`]), plus the exact
 //!   start and goal joined to the points near them.
 //! - [`Field`]: each vertex's safe intervals, computed lazily from distance bounds, after a
-//!   time origin ([`Frame`]).
+//!   time origin ([`FieldFrame`]).
 //! - [`search`]: SIPP (Phillips and Likhachev 2011) over (vertex, safe interval) states;
 //!   [`samples`] turns its [`Hop`]s into timed samples, and [`shorten`] straightens them with
 //!   the continuous check ([`clear`]), never later than the lattice schedule.
@@ -19,7 +19,7 @@
 //! ```
 //! use ppide_geometry::{DVec2, Obstacle, Segment, Workspace};
 //! use ppide_motion::{Motion, MovingObstacle, Trajectory};
-//! use ppide_sipp::{Bounds, Field, Frame, Lattice, Moves, Need, SearchOutcome, Target, search};
+//! use ppide_sipp::{Bounds, Field, FieldFrame, Lattice, Moves, Need, SearchOutcome, Target, search};
 //!
 //! // A wall sliding down across the straight line from (1, 5) to (9, 5) at 1 m/s.
 //! let ws = Workspace::new(DVec2::ZERO, DVec2::splat(10.0)).unwrap();
@@ -31,7 +31,7 @@
 //! let needs = [Need::constant(0.3)];
 //! let (start, goal) = (DVec2::new(1.0, 5.0), DVec2::new(9.0, 5.0));
 //! let lattice = Lattice::new(&ws, 0.25, Moves::Sixteen, start, goal, 1 << 20).unwrap();
-//! let frame = Frame { quantum: ppide_sipp::QUANTUM, origin: 0.0, horizon: 60.0, speed: 2.0 };
+//! let frame = FieldFrame { quantum: ppide_sipp::QUANTUM, origin: 0.0, horizon: 60.0, speed: 2.0 };
 //! let mut field = Field::new(&obstacles, &needs, &lattice, frame);
 //! let bounds = Bounds {
 //!     horizon: 60.0,
@@ -54,7 +54,7 @@ mod lattice;
 mod search;
 mod shorten;
 
-pub use field::{BLOCK, Field, Frame, MAX_STEPS, Need, QUANTUM, Span, clear};
+pub use field::{BLOCK, Field, FieldFrame, MAX_STEPS, Need, QUANTUM, Span, clear};
 pub use lattice::{Lattice, Moves, Vertex};
 pub use search::{Bounds, Guide, Hop, JOIN_STEP, MAX_JOIN_TRIALS, SearchOutcome, Target, search};
 pub use shorten::{Among, LOOKAHEAD, shorten};

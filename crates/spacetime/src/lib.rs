@@ -62,7 +62,7 @@ pub use ppide_sipp::Moves;
 use ppide_geometry::Workspace;
 use ppide_planner::TimedPath;
 use ppide_scene::DynamicProblem;
-use ppide_sipp::{Among, Bounds, Field, Frame, Hop, Lattice, Need, Target};
+use ppide_sipp::{Among, Bounds, Field, FieldFrame, Hop, Lattice, Need, Target};
 use serde::Serialize;
 use std::fmt;
 use trajectory::Verdict;
@@ -273,7 +273,7 @@ pub fn plan(
         .max(MIN_FIRST_HORIZON)
         .min(problem.time_limit);
     loop {
-        let frame = Frame {
+        let frame = FieldFrame {
             quantum: ppide_sipp::QUANTUM,
             origin: 0.0,
             horizon,

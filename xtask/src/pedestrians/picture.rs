@@ -27,7 +27,7 @@ pub(super) const DASHES: [&str; 3] = [
 
 /// The pictured scene: ZARA1's first scene with at least [`SCENE_PEDESTRIANS`] pedestrians
 /// (chosen by its crowd, not by how well anything predicts it).
-pub(super) fn scene(data: &[Benchmark]) -> Vec<&Track> {
+pub(super) fn scene(data: &[Benchmark]) -> Vec<&PedestrianWindow> {
     let tracks = &data[3].tracks;
     tracks
         .chunk_by(|a, b| a.first_frame == b.first_frame)
