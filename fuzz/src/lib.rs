@@ -328,9 +328,9 @@ pub const REFERENCE_CELLS: f64 = 24.0;
 /// the search itself rejects is a bug.
 fn reference(problem: &DynamicProblem) {
     let ext = problem.workspace.max() - problem.workspace.min();
-    let settings = ppide_spacetime::Settings {
+    let settings = ppide_spacetime::ReferenceSettings {
         cell: Some(ext.x.max(ext.y) / REFERENCE_CELLS),
-        ..ppide_spacetime::Settings::default()
+        ..ppide_spacetime::ReferenceSettings::default()
     };
     let (run, _) = ppide_spacetime::reference_run_with(problem, &settings, false);
     check_report(&run.report, "spacetime");

@@ -235,8 +235,13 @@ pub fn build(root: &Path) -> Result<PathBuf, String> {
 }
 
 /// Replays the committed inputs of `target` once each, at full length, then fuzzes it for
-/// `seconds`.
-pub fn run_target(root: &Path, bin: &Path, target: &str, seconds: u64) -> Result<Outcome, String> {
+/// `seconds` (or until `runs` executions, if that comes first).
+pub fn run_target(
+    root: &Path,
+    bin: &Path,
+    target: &str,
+    (seconds, runs): (u64, Option<u64>),
+) -> Result<Outcome, String> {
     let fuzz = root.join("fuzz");
     let binary = bin.join(target);
     let seeds = fuzz.join("corpus").join(target);
@@ -292,6 +297,7 @@ pub fn run_target(root: &Path, bin: &Path, target: &str, seconds: u64) -> Result
         "-print_final_stats=1".to_string(),
         "-report_slow_units=1".to_string(),
     ]);
+    args.extend(runs.map(|n| format!("-runs={n}")));
     let dict = fuzz.join(format!("{target}.dict"));
     if dict.is_file() {
         args.push(format!("-dict={}", dict.display()));

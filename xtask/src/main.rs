@@ -57,7 +57,7 @@
 //!   polyanya crate, side by side; about 10 minutes) and write its table into
 //!   docs/performance.md; `--check` reruns only its facts (sizes, bytes, lengths: no timing)
 //!   and fails when the table's are stale.
-//! - `cargo xtask fuzz --seconds N [--target NAME]`: build the libFuzzer targets in fuzz/
+//! - `cargo xtask fuzz --seconds N [--runs N] [--target NAME]`: build the libFuzzer targets in fuzz/
 //!   (stable toolchain), replay their committed inputs, fuzz each (or NAME) for N seconds;
 //!   fails on any crash, timeout or out-of-memory, naming the saved input
 //!   (docs/reliability.md).
@@ -146,6 +146,10 @@ enum Task {
         /// Fuzz only this target.
         #[arg(long, value_parser = PossibleValuesParser::new(xtask::fuzz::TARGETS))]
         target: Option<String>,
+        /// Stop each target after this many executions, if that comes before the seconds
+        /// (`-runs` of libFuzzer: a run of exactly 10^6, docs/reliability.md).
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+        runs: Option<u64>,
     },
 }
 
@@ -229,7 +233,11 @@ fn main() -> ExitCode {
             seed,
         } => proptest(cases, run_cases, seed),
         Task::StaticStats { sims, seed } => static_stats(sims, seed),
-        Task::Fuzz { seconds, target } => fuzz(seconds, target.as_deref()),
+        Task::Fuzz {
+            seconds,
+            target,
+            runs,
+        } => fuzz((seconds, runs), target.as_deref()),
         Task::Perf { check, reuse } => perf(check, reuse.as_deref()),
     }
 }
@@ -412,7 +420,7 @@ fn proptest(cases: u32, run_cases: u32, seed: Option<u64>) -> ExitCode {
     }
 }
 
-fn fuzz(seconds: u64, only: Option<&str>) -> ExitCode {
+fn fuzz((seconds, runs): (u64, Option<u64>), only: Option<&str>) -> ExitCode {
     use xtask::fuzz::{TARGETS, build, run_target};
     let root = xtask::workspace_root();
     let bin = match build(&root) {
@@ -425,7 +433,7 @@ fn fuzz(seconds: u64, only: Option<&str>) -> ExitCode {
     let mut failed = false;
     for target in TARGETS.iter().filter(|t| only.is_none_or(|o| o == **t)) {
         eprintln!("xtask: fuzzing {target} for {seconds} s");
-        let outcome = match run_target(&root, &bin, target, seconds) {
+        let outcome = match run_target(&root, &bin, target, (seconds, runs)) {
             Ok(o) => o,
             Err(e) => {
                 eprintln!("xtask: {target}: {e}");

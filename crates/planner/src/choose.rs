@@ -13,14 +13,16 @@ use ppide_motion::clearance::{Check, check};
 /// the check demands from rotating or accelerating obstacles.
 pub const SAFETY_STEP: f64 = 0.02;
 
-/// The most sub-steps the timed check takes in one round, over all candidates, escapes and
-/// obstacles. Obstacles that turn fast and far (a vertex 80 m from the centre, at 1 rad/s: 4000
-/// sub-steps a second) made one round take a second and a run of thousands of rounds take
-/// hours. Once a round has spent it (counted by `Clearance::substeps`, so the last check may
-/// overrun it by one check's sub-steps), every check left is taken as failing at its start:
-/// conservative, never optimistic. Table 3's and the crowd crossings' busiest rounds stay far
-/// below it (docs/scenario.md).
-pub const MAX_CHECK_SUBSTEPS: usize = 2_000_000;
+/// The most sub-steps the timed check measures in one round, over all candidates, escapes and
+/// obstacles, the receding mode's plan and its fallback together. Obstacles that turn fast and
+/// far (a vertex 80 m from the centre, at 1 rad/s: 4000 sub-steps a second where it is near)
+/// made one round take a second and a run of thousands of rounds take hours. Once a round has
+/// spent it (counted by `Clearance::substeps`, so the last check may overrun it by one check's
+/// sub-steps), every check left is taken as failing at its start: conservative, never
+/// optimistic. About 0.2 s of checking on this machine; Table 3's busiest round measures
+/// 8.6·10⁵ (the speed sweep's 4.5 m/s obstacles; 3.7·10⁵ at 50 obstacles), so none of its
+/// rounds reaches it (docs/scenario.md).
+pub const MAX_CHECK_SUBSTEPS: usize = 1_000_000;
 
 /// What is left of a round's [`MAX_CHECK_SUBSTEPS`].
 #[derive(Debug)]
@@ -300,15 +302,15 @@ pub fn choose(
     reach: &[Reach],
     needs: &Needs,
     lookout: &Lookout,
+    budget: &mut Budget,
 ) -> Option<(usize, Verdict, TimedPath)> {
     let mut order: Vec<usize> = (0..candidates.len()).collect();
     order.sort_by(|&a, &b| candidates[a].remaining.total_cmp(&candidates[b].remaining));
     let mut best_safe: Option<(usize, Verdict, f64, Option<TimedPath>)> = None;
     let mut best_unsafe: Option<(usize, Verdict)> = None;
-    let mut budget = Budget::new();
     for i in order {
         let c = &candidates[i];
-        let v = evaluate(&c.motion, futures, reach, needs, &mut budget);
+        let v = evaluate(&c.motion, futures, reach, needs, budget);
         let (until, end) = c.motion.end();
         if !v.safe(until) {
             let better = best_unsafe.is_none_or(|(_, b)| {
@@ -320,7 +322,7 @@ pub fn choose(
             }
             continue;
         }
-        let (lasting, way_out) = escape(end, until, futures, reach, needs, lookout, &mut budget);
+        let (lasting, way_out) = escape(end, until, futures, reach, needs, lookout, budget);
         if lasting >= lookout.until {
             return Some((i, v, with_escape(&c.motion, way_out)));
         }
@@ -432,7 +434,8 @@ mod tests {
             round: 1.0,
             by_lead: Vec::new(),
         };
-        let (i, verdict, plan_b) = choose(&[c], &[], &[], &needs, &lookout).unwrap();
+        let (i, verdict, plan_b) =
+            choose(&[c], &[], &[], &needs, &lookout, &mut Budget::new()).unwrap();
         assert_eq!(i, 0);
         assert!(verdict.safe(2.0));
         assert_eq!(plan_b.end(), (6.0, v(3., 1.)));

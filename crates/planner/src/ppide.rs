@@ -280,11 +280,12 @@ impl RoundPlanner {
     }
 
     /// Stage 5, timed mode: the candidates over the horizon, checked against the predicted
-    /// trajectories (`futures`, keeping `needs`); the chosen one's first round.
+    /// trajectories (`futures`, keeping `needs`) within what is left of the round's `budget`;
+    /// the chosen one's first round.
     fn choose_motion(
         &mut self,
         p: &DynamicProblem,
-        (futures, needs): (&[MovingObstacle], &Needs),
+        (futures, needs, budget): (&[MovingObstacle], &Needs, &mut Budget),
         world: &World,
         plan: Option<&Plan>,
         t: f64,
@@ -313,7 +314,7 @@ impl RoundPlanner {
         let reach = reaches(futures, t, lookout.until);
         // Standing still is always a candidate (the robot stands in the workspace), so there
         // is always a choice; without one, the robot waits where it stands, unchecked.
-        let (chosen, verdict) = match choose(&cands, futures, &reach, needs, &lookout) {
+        let (chosen, verdict) = match choose(&cands, futures, &reach, needs, &lookout, budget) {
             Some((_, verdict, plan_b)) => (plan_b.clamped(&p.workspace), verdict),
             None => (
                 TimedPath::wait(pos, t, until),
@@ -389,8 +390,10 @@ impl RoundPlanner {
                 (executed, false)
             }
             None => {
-                // The same predictions and needs as the plan's: computed once.
-                let (m, v) = self.choose_motion(p, (&futures, &needs), world, plan, t, pos);
+                // The same predictions and needs as the plan's, computed once, and what is
+                // left of the round's budget: a round checks at most MAX_CHECK_SUBSTEPS.
+                let fallback = (&futures[..], &needs, &mut budget);
+                let (m, v) = self.choose_motion(p, fallback, world, plan, t, pos);
                 (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
             }
         }
@@ -454,8 +457,8 @@ impl Controller for RoundPlanner {
             Safety::Receding => self.receding_motion(p, &pred, &world, plan.as_ref(), t, pos),
             Safety::Timed => {
                 let (futures, needs) = (self.futures(p, &pred, t), self.needs(p, t));
-                let (m, v) =
-                    self.choose_motion(p, (&futures, &needs), &world, plan.as_ref(), t, pos);
+                let checks = (&futures[..], &needs, &mut Budget::new());
+                let (m, v) = self.choose_motion(p, checks, &world, plan.as_ref(), t, pos);
                 (m, !v.safe(t + self.cfg.horizon as f64 * p.round))
             }
             Safety::Snapshot | Safety::Swept => {
