@@ -271,23 +271,8 @@ pub fn run_target(
         .into_iter()
         .chain(files_in(&reproducers))
         .collect();
-    outcome.replayed = committed.len();
-    if !committed.is_empty() {
-        let mut args = common.clone();
-        args.extend(committed.iter().map(|p| p.display().to_string()));
-        let log = logs.join(format!("{target}-replay.log"));
-        let (text, ok) = libfuzzer(&binary, &args, &log)?;
-        outcome.slowest_replay = slowest_replay(&text);
-        if !ok {
-            outcome.finding = Some(parse_finding(&text).unwrap_or(Finding {
-                kind: "failure".into(),
-                artifact: None,
-                panic: None,
-                input: None,
-            }));
-            eprintln!("xtask: see {}", log.display());
-            return Ok(outcome);
-        }
+    if replay(&binary, &committed, (&common, &logs), &mut outcome)? {
+        return Ok(outcome);
     }
 
     let mut args = common;
@@ -321,6 +306,35 @@ pub fn run_target(
         eprintln!("xtask: see {}", log.display());
     }
     Ok(outcome)
+}
+
+/// Replays `committed` once each with `common` flags, logging into `logs`; records the count,
+/// the slowest input and any finding in `outcome`. True when it found something.
+fn replay(
+    binary: &Path,
+    committed: &[PathBuf],
+    (common, logs): (&[String], &Path),
+    outcome: &mut Outcome,
+) -> Result<bool, String> {
+    outcome.replayed = committed.len();
+    if committed.is_empty() {
+        return Ok(false);
+    }
+    let mut args = common.to_vec();
+    args.extend(committed.iter().map(|p| p.display().to_string()));
+    let log = logs.join(format!("{}-replay.log", outcome.target));
+    let (text, ok) = libfuzzer(binary, &args, &log)?;
+    outcome.slowest_replay = slowest_replay(&text);
+    if !ok {
+        outcome.finding = Some(parse_finding(&text).unwrap_or(Finding {
+            kind: "failure".into(),
+            artifact: None,
+            panic: None,
+            input: None,
+        }));
+        eprintln!("xtask: see {}", log.display());
+    }
+    Ok(!ok)
 }
 
 #[cfg(test)]

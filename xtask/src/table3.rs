@@ -9,7 +9,7 @@ use ppide_astar::GridAstar;
 use ppide_planner::bench::{BatchRun, SETUP, Setup, Summary, batch, shown, summarize};
 use ppide_planner::{Forecast, Safety, SimConfig};
 use ppide_predict::{PredictorKind, Settings};
-use ppide_records::{BenchSetup, TABLE3_HEADER, pct, table3_row};
+use ppide_records::{BenchSetup, TABLE3_HEADER, of_the_loop, pct, table3_row};
 use ppide_spacetime::{Comparison, SeededReference, Yardstick, compare, compare_with};
 use std::collections::HashMap;
 use std::fmt::Write;
@@ -324,14 +324,14 @@ fn timing_row(n: usize, s: &Summary) -> String {
     format!(
         "| {n} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
         s.planner,
-        s.predictor,
-        s.safety,
+        of_the_loop(s, &s.predictor),
+        of_the_loop(s, &s.safety),
         s.radius,
         s.sensor_noise,
         shown(s.mean_plan_micros.map(|x| x / 1000.0), 3),
-        shown(s.median_round_plan_micros, 1),
-        shown(s.median_round_micros, 1),
-        shown(s.mean_predict_micros.map(|x| x / 1000.0), 3)
+        of_the_loop(s, &shown(s.median_round_plan_micros, 1)),
+        of_the_loop(s, &shown(s.median_round_micros, 1)),
+        of_the_loop(s, &shown(s.mean_predict_micros.map(|x| x / 1000.0), 3))
     )
 }
 

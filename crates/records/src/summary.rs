@@ -54,6 +54,17 @@ pub fn pct(x: f64) -> String {
     format!("{:.1}%", 100.0 * x)
 }
 
+/// A column that belongs to the round-by-round loop (its predictor, safety mode, unsafe rounds,
+/// per-round compute): `n/a` on the space-time reference's row, which plans once with the true
+/// future.
+pub fn of_the_loop(s: &Summary, x: &impl std::fmt::Display) -> String {
+    if s.planner == ppide_spacetime::REFERENCE_PLANNER {
+        "n/a".to_string()
+    } else {
+        x.to_string()
+    }
+}
+
 /// The header of Table 3's outcome rows.
 pub const TABLE3_HEADER: &str = "| planner | predictor | safety | radius / m | margin / m | noise / m | reached | runs without collision | collisions | min clearance / m | unsafe rounds | mean R | mean R* | mean travel time / s | travel time / reference's, mean | collisions the reference avoided |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
@@ -63,8 +74,8 @@ pub fn table3_row(s: &Summary, vs: Option<&Comparison>) -> String {
     format!(
         "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
         s.planner,
-        s.predictor,
-        s.safety,
+        of_the_loop(s, &s.predictor),
+        of_the_loop(s, &s.safety),
         s.radius,
         s.margin,
         s.sensor_noise,
@@ -72,7 +83,7 @@ pub fn table3_row(s: &Summary, vs: Option<&Comparison>) -> String {
         pct(s.collision_free_rate),
         s.collisions,
         shown(s.min_clearance, 3),
-        s.unsafe_rounds,
+        of_the_loop(s, &s.unsafe_rounds),
         shown(s.mean_ratio, 4),
         shown(s.mean_optimum_ratio, 4),
         shown(s.mean_travel_time, 1),

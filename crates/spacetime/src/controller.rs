@@ -49,7 +49,7 @@ impl Reference {
 impl Controller for Reference {
     fn info(&self) -> ControllerInfo {
         ControllerInfo {
-            planner: "spacetime".into(),
+            planner: crate::REFERENCE_PLANNER.into(),
             predictor: "oracle".into(),
             // Its motion is checked at every instant against the obstacles' (true) trajectories.
             safety: Safety::Timed,

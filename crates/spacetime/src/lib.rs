@@ -67,6 +67,11 @@ use serde::Serialize;
 use std::fmt;
 use trajectory::Verdict;
 
+/// The planner name the reference's reports and records carry. It plans once, with every
+/// obstacle's true future: tables print `n/a` for its predictor, safety mode, unsafe rounds and
+/// per-round compute, which are the loop's and not its.
+pub const REFERENCE_PLANNER: &str = "spacetime";
+
 /// Clearance kept beyond the robot's radius and margin, m: the judge sub-steps motions that are
 /// not uniform translations in steps of `SUBSTEP_MOVE` and may misjudge a graze closer than
 /// that; keeping this much more makes its verdict certain.
