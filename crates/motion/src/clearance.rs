@@ -63,18 +63,20 @@ fn body(o: &MovingObstacle, r: DVec2, t: f64) -> DVec2 {
 }
 
 /// The distance from the relative chord pq (body frame) to the obstacle's base shape, with the
-/// depth estimated when it enters a polygon.
-fn chord_distance(o: &MovingObstacle, p: DVec2, q: DVec2) -> f64 {
+/// depth estimated when it enters a polygon, and the distance evaluations that took (one, or
+/// one and the depth's samples: what [`Clearance::substeps`] counts).
+fn chord_distance(o: &MovingObstacle, p: DVec2, q: DVec2) -> (f64, usize) {
     let d = o.base().distance_to_segment(p, q);
     if d > 0.0 {
-        return d;
+        return (d, 1);
     }
-    (0..=DEPTH_SAMPLES)
+    let depth = (0..=DEPTH_SAMPLES)
         .map(|k| {
             o.base()
                 .signed_distance(p.lerp(q, k as f64 / DEPTH_SAMPLES as f64))
         })
-        .fold(0.0, f64::min)
+        .fold(0.0, f64::min);
+    (depth, 2 + DEPTH_SAMPLES)
 }
 
 /// How close the robot, moving straight from `a` at `t0` to `b` at `t1`, comes to `o`.
@@ -161,9 +163,9 @@ fn check_piece(
         let (sa, sb) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
         let (ua, ub) = (ta + (tb - ta) * sa, ta + (tb - ta) * sb);
         let (p, q) = (body(o, robot(ua), ua), body(o, robot(ub), ub));
-        let raw = chord_distance(o, p, q);
+        let (raw, cost) = chord_distance(o, p, q);
         let d = raw - slack;
-        out.substeps += 1;
+        out.substeps += cost;
         out.min = out.min.min(d);
         if d < c.need && out.first_below.is_none() {
             out.first_below = Some(if uniform {
@@ -281,13 +283,16 @@ fn first_below_on_chord(
     } else {
         MAX_SUBSTEPS
     };
+    let mut cost = 0;
     for k in 0..n {
         let (sa, sb) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
-        if chord_distance(o, p.lerp(q, sa), p.lerp(q, sb)) < c.need {
-            return (ta + (tb - ta) * sa, k + 1);
+        let (d, spent) = chord_distance(o, p.lerp(q, sa), p.lerp(q, sb));
+        cost += spent;
+        if d < c.need {
+            return (ta + (tb - ta) * sa, cost);
         }
     }
-    (ta, n)
+    (ta, cost)
 }
 
 /// The smallest distance over the interval, exactly where the obstacle translates uniformly
