@@ -297,15 +297,20 @@ pub fn run_target(
     let (text, ok) = libfuzzer(&binary, &args, &log)?;
     outcome.stats = parse_stats(&text);
     if !ok {
-        outcome.finding = Some(parse_finding(&text).unwrap_or(Finding {
-            kind: "failure".into(),
-            artifact: None,
-            panic: None,
-            input: None,
-        }));
-        eprintln!("xtask: see {}", log.display());
+        found(&mut outcome, &text, &log);
     }
     Ok(outcome)
+}
+
+/// Records what libFuzzer's `text` (logged in `log`) reports as found, or a bare failure.
+fn found(outcome: &mut Outcome, text: &str, log: &Path) {
+    outcome.finding = Some(parse_finding(text).unwrap_or(Finding {
+        kind: "failure".into(),
+        artifact: None,
+        panic: None,
+        input: None,
+    }));
+    eprintln!("xtask: see {}", log.display());
 }
 
 /// Replays `committed` once each with `common` flags, logging into `logs`; records the count,
@@ -326,13 +331,7 @@ fn replay(
     let (text, ok) = libfuzzer(binary, &args, &log)?;
     outcome.slowest_replay = slowest_replay(&text);
     if !ok {
-        outcome.finding = Some(parse_finding(&text).unwrap_or(Finding {
-            kind: "failure".into(),
-            artifact: None,
-            panic: None,
-            input: None,
-        }));
-        eprintln!("xtask: see {}", log.display());
+        found(outcome, &text, &log);
     }
     Ok(!ok)
 }

@@ -20,7 +20,7 @@ pub const SAFETY_STEP: f64 = 0.02;
 /// spent it (counted by `Clearance::substeps`, so the last check may overrun it by one check's
 /// sub-steps), every check left is taken as failing at its start: conservative, never
 /// optimistic. About 0.2 s of checking on this machine; Table 3's busiest round measures
-/// 8.6·10⁵ (the speed sweep's 4.5 m/s obstacles; 6.4·10⁵ at 50 obstacles), so none of its
+/// 9.1·10⁵ (the speed sweep's 4.5 m/s obstacles; 4.0·10⁵ at 50 obstacles), so none of its
 /// rounds reaches it (docs/scenario.md).
 pub const MAX_CHECK_SUBSTEPS: usize = 1_000_000;
 
