@@ -50,14 +50,14 @@ pub enum Defect {
 /// holds some of them (a prepared visibility graph tested its legs when it was built), indexed
 /// by the path's vertex or leg (leg i runs from vertex i to vertex i + 1). Every answer must be
 /// the one the world gives ([`World::point_is_free`], [`World::leg_profile`], and
-/// [`Junction::sides`] of [`World::junction`]); [`World::path_defect_with`] then returns what
+/// [`Junction::sides`](crate::Junction::sides) of [`World::junction`]); [`World::path_defect_with`] then returns what
 /// [`World::path_defect`] returns.
 pub trait PathFacts {
     /// [`World::point_is_free`] of vertex `i`, at `x`.
     fn point_is_free(&mut self, i: usize, x: DVec2) -> bool;
     /// [`World::leg_profile`] of leg `i`, from `p` to `q`.
     fn leg_profile(&mut self, i: usize, p: DVec2, q: DVec2) -> Option<LegProfile>;
-    /// [`Junction::sides`] of the junction at vertex `i`, at `x`.
+    /// [`Junction::sides`](crate::Junction::sides) of the junction at vertex `i`, at `x`.
     fn sides(&mut self, i: usize, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides;
 }
 
