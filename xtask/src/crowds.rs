@@ -380,8 +380,9 @@ pub fn markdown(set: &RecordSet) -> Result<String, String> {
     }
     let _ = writeln!(
         out,
-        "\nThe replay of {}'s crossing {} with AR prediction: [{}](images/pedestrians-crossing.html) \
-         (download and open it in a browser).",
+        "\nThe replay of {}'s crossing {} with AR prediction in the default loop (each round's \
+         planned space-time trajectory, and the prediction sets growing with the lead): \
+         [{}](images/pedestrians-crossing.html) (download and open it in a browser).",
         REPLAY.0, REPLAY.1, REPLAY_PATH
     );
     Ok(out)

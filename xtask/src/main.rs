@@ -18,12 +18,13 @@
 //! - `cargo xtask pedestrians [--quick | --check | --crossings]`: regenerate docs/pedestrians.md
 //!   and docs/images/pedestrians-scene.svg (our predictors on the ETH/UCY pedestrians beside the
 //!   published results, and robot crossings of the crowds; a few minutes, for the BP rows);
-//!   `--quick` regenerates every predictor but BP (seconds) and the picture, keeps the slow
+//!   `--quick` regenerates every predictor but BP (seconds), the picture and the replay of one
+//!   crossing (docs/images/pedestrians-crossing.html), keeps the slow
 //!   section (BP rows and fit times) and builds the crossings from their records in
 //!   data/records/crossings/; `--crossings` reruns the crossings (their records too), then as
 //!   `--quick`; `--check` fails when those are stale (fit times are measured, so never checked).
-//!   `cargo test` checks the kinematic baselines, the crossings against their records and the
-//!   picture (AR and RBF are slow in a debug build).
+//!   `cargo test` checks the kinematic baselines, the crossings against their records, the
+//!   picture and the replay (AR and RBF are slow in a debug build).
 //! - `cargo xtask crowdnav [--episodes N] [--quick | --check]`: regenerate docs/crowdnav.md
 //!   (PPIDE and A* with every predictor, and the space-time reference, over N CrowdNav-style
 //!   circle crossings, default 1,000, beside CrowdNav's published rows); `--quick` regenerates
@@ -189,11 +190,6 @@ fn main() -> ExitCode {
                 let root = xtask::workspace_root();
                 if let Err(e) = crossings(&root, &|m| eprintln!("xtask: {m}")) {
                     eprintln!("xtask: {e}");
-                    return ExitCode::FAILURE;
-                }
-                let replay =
-                    xtask::crowds::replay().map(|r| (xtask::crowds::REPLAY_PATH.to_string(), r));
-                if write_files(&root, &Vec::from_iter(replay)) != ExitCode::SUCCESS {
                     return ExitCode::FAILURE;
                 }
             }

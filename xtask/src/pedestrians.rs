@@ -121,8 +121,9 @@ pub fn slow_section(file: &str) -> String {
 }
 
 /// The files with the fast part (and, with `medium`, the AR and RBF section) regenerated, the
-/// crossings built from their records, and the rest kept from `current`, and the picture: what `--quick` writes and `--check` expects
-/// (`medium`), and what `cargo test` expects (not `medium`).
+/// crossings built from their records, and the rest kept from `current`; the picture and the
+/// replay of one crossing: what `--quick` writes and `--check` expects (`medium`), and what
+/// `cargo test` expects (not `medium`).
 pub fn files_keeping(
     data: &[Benchmark],
     current: &str,
@@ -135,11 +136,17 @@ pub fn files_keeping(
         medium_section(current)
     };
     let crossings = crate::crowds::committed_markdown()?;
+    // The replay is a run of the current loop: checked and rewritten with the rest, so that it
+    // cannot fall behind the code (it did once: it lacked the receding mode's plan).
+    let replay = crate::crowds::replay().map(|r| (crate::crowds::REPLAY_PATH.to_string(), r));
     Ok(vec![
         (
             PEDESTRIANS_PATH.to_string(),
             assemble(&fast, &medium, &slow_section(current), &crossings),
         ),
         (PICTURE_PATH.to_string(), picture(data)),
-    ])
+    ]
+    .into_iter()
+    .chain(replay)
+    .collect())
 }
