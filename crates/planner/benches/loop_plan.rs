@@ -3,13 +3,15 @@
 //! every round's planning world is rebuilt from its regions, and each planner plans from where
 //! the robot stood to the goal in every one of them. At 10 and 50 obstacles, radius 0 and 0.5.
 //!
-//! Three planning worlds per round (issue #18, item 3; docs/performance.md):
+//! Five planning worlds per round (issue #18, item 3; docs/performance.md):
 //! - `as_built`: the loop's own (each obstacle's predicted pose grown, non-convex ones as
 //!   overlapping grown triangles);
 //! - `merged`: the union of the grown pieces, by `i_overlay`, holes filled (an outline that
 //!   holds the robot or the goal keeps its pieces instead);
 //! - `hulls`: overlapping pieces replaced by the convex hull of their union, repeatedly, until
-//!   none overlap (a merge that would swallow the robot or the goal is not made).
+//!   none overlap (a merge that would swallow the robot or the goal is not made);
+//! - `oracle_triangles` and `oracle_convex`: built here, each obstacle at its true pose at the
+//!   lookahead's end grown without prediction sets, as the loop grows it or as one convex piece.
 //!
 //! Before timing, one line per setting and world kind says what the worlds hold and how the
 //! paper's search fared on them (`facts ...`, on stderr).
@@ -19,26 +21,39 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::float::simplify::SimplifyShape;
 use ppide_astar::GridAstar;
-use ppide_geometry::{Aabb, DVec2, Obstacle, Polygon, World, orient};
+use ppide_geometry::{Aabb, DVec2, Obstacle, Polygon, World, inflate, orient};
 use ppide_planner::bench::{SETUP, Setup, scene};
-use ppide_planner::{Forecast, SimConfig, run};
+use ppide_planner::{
+    DEFAULT_LOOKAHEAD, DEFAULT_MARGIN, Forecast, PLAN_EXTRA, SimConfig, Trace, run,
+};
 use ppide_predict::{PredictorKind, Settings};
+use ppide_scene::DynamicProblem;
 use ppide_search::{PaperSearch, Planner};
 use std::cmp::Ordering;
 use std::hint::black_box;
+use std::ops::Range;
 use std::time::Instant;
 
 /// One round's question: the planning world, the robot's position, the goal.
 type Round = (World, DVec2, DVec2);
 
-/// Every round's planning world of PPIDE's runs on `seeds`.
-fn loop_worlds(n: usize, v: usize, radius: f64, seeds: std::ops::Range<u64>) -> Vec<Round> {
+/// PPIDE's traced runs on `seeds`.
+fn traced(n: usize, v: usize, radius: f64, seeds: Range<u64>) -> Vec<(DynamicProblem, Trace)> {
     let setup = Setup { radius, ..SETUP };
     let cfg = SimConfig::ppide(Forecast::Predictor(PredictorKind::Ar, Settings::default()));
+    seeds
+        .map(|seed| {
+            let p = scene(seed, n, v, setup).unwrap();
+            let trace = run(&p, &cfg, true).1.unwrap();
+            (p, trace)
+        })
+        .collect()
+}
+
+/// Every round's planning world of the traced runs.
+fn loop_worlds(runs: &[(DynamicProblem, Trace)]) -> Vec<Round> {
     let mut rounds = Vec::new();
-    for seed in seeds {
-        let p = scene(seed, n, v, setup).unwrap();
-        let trace = run(&p, &cfg, true).1.unwrap();
+    for (p, trace) in runs {
         for r in &trace.rounds {
             let Some(regions) = &r.regions else { continue };
             let obstacles = regions.iter().map(|vs| polygon(vs)).collect();
@@ -47,6 +62,44 @@ fn loop_worlds(n: usize, v: usize, radius: f64, seeds: std::ops::Range<u64>) -> 
                 DVec2::from(r.robot),
                 p.goal,
             ));
+        }
+    }
+    rounds
+}
+
+/// Every round of the traced runs with a world built here: each obstacle at its true pose at
+/// the lookahead's end, grown by radius, default margin and `PLAN_EXTRA` (no prediction set),
+/// as the loop grows it (`convex` false: a non-convex polygon as overlapping triangles) or as
+/// one convex piece (its hull grown). A grown obstacle that holds the robot or the goal is
+/// left ungrown, or out if that holds it too.
+fn oracle_worlds(runs: &[(DynamicProblem, Trace)], convex: bool) -> Vec<Round> {
+    let mut rounds = Vec::new();
+    for (p, trace) in runs {
+        let delta = p.radius + DEFAULT_MARGIN + PLAN_EXTRA;
+        for r in &trace.rounds {
+            let (pos, t) = (DVec2::from(r.robot), r.t + DEFAULT_LOOKAHEAD);
+            let free = |pieces: &[Obstacle]| {
+                pieces
+                    .iter()
+                    .all(|o| !o.collides(pos, pos) && !o.collides(p.goal, p.goal))
+            };
+            let mut obstacles = Vec::new();
+            for o in &p.obstacles {
+                let shape = o.at(t);
+                let grown = match (&shape, convex) {
+                    (Obstacle::Polygon(poly), true) => {
+                        let hull = Polygon::hull_of(poly.vertices().to_vec()).unwrap();
+                        inflate(&Obstacle::Polygon(hull), delta)
+                    }
+                    _ => inflate(&shape, delta),
+                };
+                if free(&grown) {
+                    obstacles.extend(grown);
+                } else if free(std::slice::from_ref(&shape)) {
+                    obstacles.push(shape);
+                }
+            }
+            rounds.push((World::new(p.workspace, obstacles), pos, p.goal));
         }
     }
     rounds
@@ -189,19 +242,24 @@ fn bench_loop_plan(c: &mut Criterion) {
     group.sample_size(10);
     for (n, v) in [(10, 50), (50, 250)] {
         for radius in [0.0, 0.5] {
-            let built = loop_worlds(n, v, radius, 9001..9004);
+            let runs = traced(n, v, radius, 9001..9004);
+            let built = loop_worlds(&runs);
             type Make = fn(&Round) -> Round;
-            let kinds: [(&str, Option<Make>); 3] = [
+            let kinds: [(&str, Option<Make>); 5] = [
                 ("as_built", None),
                 ("merged", Some(merged)),
                 ("hulls", Some(hulls)),
+                ("oracle_triangles", None),
+                ("oracle_convex", None),
             ];
             for (kind, make) in kinds {
                 let tag = format!("{n}obs_r{radius}_{kind}");
                 let clock = Instant::now();
-                let rounds: Vec<Round> = match make {
-                    Some(f) => built.iter().map(f).collect(),
-                    None => built.iter().map(|(w, p, q)| (w.clone(), *p, *q)).collect(),
+                let rounds: Vec<Round> = match (make, kind) {
+                    (Some(f), _) => built.iter().map(f).collect(),
+                    (None, "oracle_triangles") => oracle_worlds(&runs, false),
+                    (None, "oracle_convex") => oracle_worlds(&runs, true),
+                    (None, _) => built.iter().map(|(w, p, q)| (w.clone(), *p, *q)).collect(),
                 };
                 facts(&tag, &rounds, clock.elapsed().as_secs_f64() * 1e6);
                 if let Some(f) = make {
