@@ -27,7 +27,7 @@ create_exception!(
 
 /// The Python exception for a failure: the command line's message, without `error: `.
 fn raise(f: Failure) -> PyErr {
-    if f.code == 1 {
+    if f.kind == ppide_cli::FailureKind::NoPath {
         NoPathError::new_err(f.to_string())
     } else {
         PyValueError::new_err(f.to_string())

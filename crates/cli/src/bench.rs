@@ -257,17 +257,12 @@ fn write_records(path: &str, text: &str) -> Result<(), Failure> {
     let partial = format!("{path}.partial");
     if let Some(dir) = std::path::Path::new(path).parent() {
         if !dir.as_os_str().is_empty() {
-            std::fs::create_dir_all(dir).map_err(|e| Failure {
-                code: 3,
-                message: format!("{}: {e}", dir.display()),
-            })?;
+            std::fs::create_dir_all(dir)
+                .map_err(|e| Failure::output(format!("{}: {e}", dir.display())))?;
         }
     }
     write_file(&partial, text)?;
-    std::fs::rename(&partial, path).map_err(|e| Failure {
-        code: 3,
-        message: format!("{path}: {e}"),
-    })
+    std::fs::rename(&partial, path).map_err(|e| Failure::output(format!("{path}: {e}")))
 }
 
 /// The batch's scene settings, with the bench's own bounds checked (sims, seed range, radius).

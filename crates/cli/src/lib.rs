@@ -24,7 +24,7 @@
 //! assert!(json(1)["length"].as_f64() <= json(0)["length"].as_f64());
 //!
 //! let bad = ppide_cli::parse_options::<PlanArgs>(&["-", "--planner", "visgrap"]).err().unwrap();
-//! assert_eq!(bad.code, 2);
+//! assert_eq!((bad.kind, bad.code()), (ppide_cli::FailureKind::Input, 2));
 //! assert!(bad.message.starts_with("invalid value 'visgrap' for '--planner <PLANNER>'"));
 //! ```
 
@@ -97,11 +97,38 @@ enum Command {
     Summarize(summarize::SummarizeArgs),
 }
 
-/// An error for the user: one line, and the exit code it maps to.
+/// What went wrong, as the exit code tells it (the table in the crate docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FailureKind {
+    /// No path exists (exit code 1).
+    NoPath,
+    /// Bad input: usage, an unreadable file, malformed JSON, an invalid scenario, trace or
+    /// recording (exit code 2).
+    Input,
+    /// An output file, or stdout, could not be written (exit code 3).
+    Output,
+    /// Stdout's reader closed the pipe: the program ends quietly, with success (exit code 0),
+    /// as Unix tools do when their reader has seen enough.
+    ClosedPipe,
+}
+
+impl FailureKind {
+    /// The exit code.
+    pub fn code(self) -> u8 {
+        match self {
+            FailureKind::ClosedPipe => 0,
+            FailureKind::NoPath => 1,
+            FailureKind::Input => 2,
+            FailureKind::Output => 3,
+        }
+    }
+}
+
+/// An error for the user: what kind, and the one line that says it.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Failure {
-    /// Exit code (see the table in the crate docs).
-    pub code: u8,
+    /// What went wrong, and so the exit code.
+    pub kind: FailureKind,
     /// The line after `error: `.
     pub message: String,
 }
@@ -110,7 +137,7 @@ impl Failure {
     /// Bad input (exit code 2).
     pub fn input(message: impl Into<String>) -> Failure {
         Failure {
-            code: 2,
+            kind: FailureKind::Input,
             message: message.into(),
         }
     }
@@ -118,9 +145,22 @@ impl Failure {
     /// No path exists (exit code 1).
     pub fn no_path(message: impl Into<String>) -> Failure {
         Failure {
-            code: 1,
+            kind: FailureKind::NoPath,
             message: message.into(),
         }
+    }
+
+    /// An output could not be written (exit code 3).
+    pub fn output(message: impl Into<String>) -> Failure {
+        Failure {
+            kind: FailureKind::Output,
+            message: message.into(),
+        }
+    }
+
+    /// The exit code.
+    pub fn code(&self) -> u8 {
+        self.kind.code()
     }
 }
 
@@ -166,10 +206,10 @@ pub fn emit(line: &str) -> Result<(), Failure> {
     use std::io::Write;
     let mut stdout = std::io::stdout().lock();
     writeln!(stdout, "{line}").map_err(|e| Failure {
-        code: if e.kind() == std::io::ErrorKind::BrokenPipe {
-            0
+        kind: if e.kind() == std::io::ErrorKind::BrokenPipe {
+            FailureKind::ClosedPipe
         } else {
-            3
+            FailureKind::Output
         },
         message: format!("stdout: {e}"),
     })
@@ -253,10 +293,10 @@ pub fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         // A closed stdout pipe: the reader has what it wanted.
-        Err(f) if f.code == 0 => ExitCode::SUCCESS,
+        Err(f) if f.kind == FailureKind::ClosedPipe => ExitCode::SUCCESS,
         Err(f) => {
             warn(&format!("error: {f}"));
-            ExitCode::from(f.code)
+            ExitCode::from(f.code())
         }
     }
 }

@@ -546,10 +546,7 @@ pub fn display_name(file: &str) -> String {
 
 /// Writes an output file and says so on stderr (`wrote FILE`); failure is exit code 3.
 pub fn write_file(path: &str, text: &str) -> Result<(), Failure> {
-    std::fs::write(path, text).map_err(|e| Failure {
-        code: 3,
-        message: format!("{path}: {e}"),
-    })?;
+    std::fs::write(path, text).map_err(|e| Failure::output(format!("{path}: {e}")))?;
     let hint = if path.ends_with(".html") {
         " (open it in a browser)"
     } else {
@@ -599,10 +596,7 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
         report.collisions,
         shown(report.min_clearance, 2)
     );
-    std::fs::create_dir_all(out).map_err(|e| Failure {
-        code: 3,
-        message: format!("{}: {e}", out.display()),
-    })?;
+    std::fs::create_dir_all(out).map_err(|e| Failure::output(format!("{}: {e}", out.display())))?;
     let at = |name: &str| out.join(name).to_string_lossy().into_owned();
     let svg = ppide_viz::plan_svg(
         "default scenario: every planner",
