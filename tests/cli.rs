@@ -233,6 +233,30 @@ fn unreachable_goal_is_exit_code_1() {
 }
 
 #[test]
+fn an_output_that_cannot_be_written_is_exit_code_3() {
+    let dir = TempDir::new("unwritable");
+    // A regular file where the records' directory should be: no one, root included, can make it.
+    std::fs::write(dir.at("file"), "").unwrap();
+    let out = dir.at("file/records.jsonl");
+    let args = [
+        "bench",
+        "--sims",
+        "1",
+        "--obstacles",
+        "1",
+        "--vertices",
+        "3",
+        "--out",
+        &out,
+    ];
+    let o = ppide(&args, None);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.starts_with("error: ") && err.contains("file"), "{err}");
+}
+
+#[test]
 fn missing_file_is_exit_code_2() {
     let o = ppide(&["plan", "/nonexistent/scene.json"], None);
     assert_eq!(o.status.code(), Some(2));
