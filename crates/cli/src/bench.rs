@@ -56,9 +56,8 @@ pub struct BenchArgs {
     out: Option<String>,
 }
 
-fn parse_shard(s: &str) -> Result<Shard, String> {
+fn parse_shard(s: &str) -> Result<Shard, ppide_records::BadShard> {
     s.parse()
-        .map_err(|e: ppide_records::BadShard| e.to_string())
 }
 
 /// The setup the records' header names: every option of the bench but where its output goes

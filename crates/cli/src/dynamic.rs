@@ -23,14 +23,26 @@ pub enum DynPlanner {
     Spacetime,
 }
 
+/// A `--predictor` that is neither a predictor nor `oracle`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownForecast(ppide_predict::UnknownPredictor);
+
+impl std::fmt::Display for UnknownForecast {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}, or oracle", self.0)
+    }
+}
+
+impl std::error::Error for UnknownForecast {}
+
 /// Parses `oracle` or a predictor name.
-fn parse_forecast(name: &str) -> Result<Forecast, String> {
+fn parse_forecast(name: &str) -> Result<Forecast, UnknownForecast> {
     if name == "oracle" {
         return Ok(Forecast::Oracle);
     }
     parse_predictor(name)
         .map(|k| Forecast::Predictor(k, Settings::default()))
-        .map_err(|e| format!("{e}, or oracle"))
+        .map_err(UnknownForecast)
 }
 
 /// Options shared by simulate and bench.

@@ -15,15 +15,27 @@ pub enum ImportCommand {
     EthUcy(EthUcyArgs),
 }
 
+/// A `--start` or `--goal` that is not two finite numbers `x,y`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct BadPoint(String);
+
+impl std::fmt::Display for BadPoint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "`{}` is not a point x,y", self.0)
+    }
+}
+
+impl std::error::Error for BadPoint {}
+
 /// Parses `x,y`.
-fn point(s: &str) -> Result<[f64; 2], String> {
+fn point(s: &str) -> Result<[f64; 2], BadPoint> {
     let parts: Vec<&str> = s.split(',').collect();
     match parts.as_slice() {
         [x, y] => match (x.trim().parse::<f64>(), y.trim().parse::<f64>()) {
             (Ok(x), Ok(y)) if x.is_finite() && y.is_finite() => Ok([x, y]),
-            _ => Err(format!("`{s}` is not a point x,y")),
+            _ => Err(BadPoint(s.to_string())),
         },
-        _ => Err(format!("`{s}` is not a point x,y")),
+        _ => Err(BadPoint(s.to_string())),
     }
 }
 

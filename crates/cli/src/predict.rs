@@ -8,9 +8,8 @@ use serde::Serialize;
 
 /// Parses a predictor name with the library's own list (`bp`, `rbf`, `ar`, `cv`, `ca`, `last`,
 /// `linear`).
-pub fn parse_predictor(name: &str) -> Result<PredictorKind, String> {
+pub fn parse_predictor(name: &str) -> Result<PredictorKind, ppide_predict::UnknownPredictor> {
     name.parse()
-        .map_err(|e: ppide_predict::UnknownPredictor| e.to_string())
 }
 
 /// The `--framing` parser: the library's framing names, listed in `--help` and in errors.
