@@ -7,7 +7,7 @@
 //! - `as_built`: the loop's own (each obstacle's predicted pose grown, non-convex ones as
 //!   overlapping grown triangles);
 //! - `merged`: the union of the grown pieces, by `i_overlay`, holes filled (an outline that
-//!   holds the robot or the goal keeps its pieces instead);
+//!   holds the robot or the goal is replaced by the pieces in its box);
 //! - `hulls`: overlapping pieces replaced by the convex hull of their union, repeatedly, until
 //!   none overlap (a merge that would swallow the robot or the goal is not made);
 //! - `oracle_triangles` and `oracle_convex`: built here, each obstacle at its true pose at the
@@ -110,8 +110,9 @@ fn polygon(vs: &[[f64; 2]]) -> Obstacle {
     Obstacle::Polygon(Polygon::new(vs).unwrap())
 }
 
-/// The union of the world's obstacles (outer contours), each outline replaced by the pieces it
-/// covers when it holds `keep_free` (the robot or the goal, which may stand in a hole).
+/// The union of the world's obstacles (outer contours, holes filled). An outline that holds
+/// the robot or the goal (which may stand in a filled hole) is replaced by the pieces whose
+/// boxes meet its box: its own, and perhaps a neighbour's, which only adds an overlap.
 fn merged((w, pos, goal): &Round) -> Round {
     let contours: Vec<Vec<[f64; 2]>> = w
         .obstacles()
