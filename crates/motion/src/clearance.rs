@@ -2,28 +2,19 @@
 //! moving obstacle. The collision judge asks it about the motion actually executed; the loop's
 //! safety check asks it about candidate motions against predicted obstacles.
 //!
-//! Each check happens in the obstacle's own (body) frame, where it stands still and the robot
-//! moves relative to it. The interval is first cut where the obstacle's motion bends
-//! ([`MovingObstacle::breakpoints`]: bounces, a track's samples). On a piece where the obstacle
-//! translates uniformly, the relative path is a straight segment and the distance is computed
-//! directly. Elsewhere the piece is cut into sub-steps in which no point of the obstacle moves
-//! more than `step`, each taken as straight; the true relative path stays within `step` of that
-//! chord, so a conservative check ([`Check::conservative`]) subtracts it. Sub-steps that are
-//! sure to stay at least the cap away are skipped, not measured (conservative advancement: the
-//! answer is the one measuring them gives), so a fast-turning obstacle far from the robot costs
-//! a chord now and then rather than one every `step` of its fastest point's motion.
+//! It walks the [`Sweep`] (the judge's exact point-robot test walks the same one): one chord per
+//! piece where the obstacle translates uniformly, measured directly, and elsewhere one per
+//! sub-step of at most `step` of obstacle motion; the true relative path stays within `step` of
+//! such a chord, so a conservative check ([`Check::conservative`]) subtracts it. Sub-steps that
+//! are sure to stay at least the cap away are skipped, not measured (conservative advancement:
+//! the answer is the one measuring them gives), so a fast-turning obstacle far from the robot
+//! costs a chord now and then rather than one every `step` of its fastest point's motion.
 
 use crate::MovingObstacle;
-use ppide_geometry::{DVec2, distance_point_segment, rigid};
+use crate::sweep::{Piece, Sweep, substeps_for};
+use ppide_geometry::DVec2;
 
-/// The largest distance any obstacle point moves within one sub-step of the collision judge,
-/// metres: the judge may misjudge a graze closer than this, and planners that must satisfy
-/// the judge keep this much more clearance (or check conservatively with this step).
-pub const SUBSTEP_MOVE: f64 = 0.02;
-
-/// The most sub-steps one check takes; past it, sub-steps grow beyond the requested step.
-/// A validated scenario needs at most 10 000 per obstacle and round (ppide_scene::limits).
-pub const MAX_SUBSTEPS: usize = 100_000;
+pub use crate::sweep::{MAX_SUBSTEPS, SUBSTEP_MOVE};
 
 /// Samples along a relative chord that enters a polygon, to estimate how deep it goes.
 const DEPTH_SAMPLES: usize = 16;
@@ -56,12 +47,6 @@ pub struct Clearance {
     pub substeps: usize,
 }
 
-/// The robot's position in the obstacle's body frame at time t (where the base shape is).
-fn body(o: &MovingObstacle, r: DVec2, t: f64) -> DVec2 {
-    let pose = o.pose(t);
-    rigid(r, pose.position, -pose.heading, o.origin() - pose.position)
-}
-
 /// The distance from the relative chord pq (body frame) to the obstacle's base shape, with the
 /// depth estimated when it enters a polygon, and the distance evaluations that took (one, or
 /// one and the depth's samples: what [`Clearance::substeps`] counts).
@@ -81,28 +66,15 @@ fn chord_distance(o: &MovingObstacle, p: DVec2, q: DVec2) -> (f64, usize) {
 
 /// How close the robot, moving straight from `a` at `t0` to `b` at `t1`, comes to `o`.
 pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check) -> Clearance {
-    let dt = (t1 - t0).max(0.0);
     // An obstacle that does not exist during the interval is never near.
-    let Some((p0, p1)) = o.present_during(t0, t0 + dt) else {
+    let Some(sweep) = Sweep::new(o, a, b, t0, t1) else {
         return Clearance {
             min: f64::INFINITY,
             first_below: None,
             substeps: 0,
         };
     };
-    if (p0, p1) != (t0, t0 + dt) {
-        let at = |t: f64| {
-            if dt > 0.0 {
-                a.lerp(b, (t - t0) / dt)
-            } else {
-                a
-            }
-        };
-        return check(o, at(p0), at(p1), p0, p1, c);
-    }
-    // Broad phase: the obstacle stays within reach + vmax dt of its reference point at t0.
-    let reach = o.reach() + o.max_vertex_speed(t0, t1) * dt;
-    let far = distance_point_segment(o.pose(t0).position, a, b) - reach;
+    let far = sweep.lower_bound();
     if far >= c.cap.max(c.need) {
         return Clearance {
             min: far,
@@ -110,65 +82,38 @@ pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check
             substeps: 1,
         };
     }
-    let robot = |t: f64| {
-        if dt > 0.0 {
-            a.lerp(b, ((t - t0) / dt).clamp(0.0, 1.0))
-        } else {
-            a
-        }
-    };
-    let mut cuts = vec![t0];
-    cuts.extend(o.breakpoints(t0, t1));
-    cuts.push(t1.max(t0));
     let mut out = Clearance {
         min: f64::INFINITY,
         first_below: None,
         substeps: 1,
     };
-    for w in cuts.windows(2) {
-        check_piece(o, &robot, (a, b, dt), (w[0], w[1]), c, &mut out);
+    for piece in sweep.pieces(c.step) {
+        check_piece(&sweep, &piece, c, &mut out);
     }
     out
 }
 
-/// Checks one piece [ta, tb] of the interval, where the obstacle's motion does not bend:
-/// exactly in one chord if it translates uniformly, else in sub-steps; adds to `out`.
-fn check_piece(
-    o: &MovingObstacle,
-    robot: &impl Fn(f64) -> DVec2,
-    (a, b, dt): (DVec2, DVec2, f64),
-    (ta, tb): (f64, f64),
-    c: &Check,
-    out: &mut Clearance,
-) {
-    let uniform = o.uniform_on(ta, tb);
-    let (steps, slack) = if uniform {
-        (1, 0.0)
+/// Checks one piece of the sweep: exactly in one chord if the obstacle translates uniformly,
+/// else in sub-steps; adds to `out`.
+fn check_piece(sweep: &Sweep, piece: &Piece, c: &Check, out: &mut Clearance) {
+    let o = sweep.obstacle();
+    let slack = if !piece.uniform && c.conservative {
+        c.step
     } else {
-        let moves = o.max_vertex_speed(ta, tb) * (tb - ta);
-        let n = (moves / c.step).ceil();
-        let n = if n.is_finite() {
-            n as usize
-        } else {
-            MAX_SUBSTEPS
-        };
-        (
-            n.clamp(1, MAX_SUBSTEPS),
-            if c.conservative { c.step } else { 0.0 },
-        )
+        0.0
     };
-    let skip = Skip::new(o, (a, b, dt), (ta, tb), steps, slack, c);
+    let steps = piece.steps;
+    let skip = Skip::new(sweep, piece, slack, c);
     let mut k = 0;
     while k < steps {
-        let (sa, sb) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
-        let (ua, ub) = (ta + (tb - ta) * sa, ta + (tb - ta) * sb);
-        let (p, q) = (body(o, robot(ua), ua), body(o, robot(ub), ub));
+        let (ua, ub) = piece.substep(k);
+        let (p, q) = sweep.chord(piece, k);
         let (raw, cost) = chord_distance(o, p, q);
         let d = raw - slack;
         out.substeps += cost;
         out.min = out.min.min(d);
         if d < c.need && out.first_below.is_none() {
-            out.first_below = Some(if uniform {
+            out.first_below = Some(if piece.uniform {
                 let (t, n) = first_below_on_chord(o, p, q, ua, ub, c);
                 out.substeps += n;
                 t
@@ -178,7 +123,7 @@ fn check_piece(
         }
         k += 1;
         let far = skip
-            .chords_after(raw, || robot(ub).distance(o.pose(ub).position))
+            .chords_after(raw, || sweep.robot(ub).distance(o.pose(ub).position))
             .min(steps - k);
         if far > 0 {
             // Every skipped chord is at least `skip.floor` away: only a lower bound is
@@ -220,15 +165,11 @@ struct Skip {
 }
 
 impl Skip {
-    fn new(
-        o: &MovingObstacle,
-        (a, b, dt): (DVec2, DVec2, f64),
-        (ta, tb): (f64, f64),
-        steps: usize,
-        slack: f64,
-        c: &Check,
-    ) -> Skip {
-        let speed = if dt > 0.0 { a.distance(b) / dt } else { 0.0 };
+    fn new(sweep: &Sweep, piece: &Piece, slack: f64, c: &Check) -> Skip {
+        let o = sweep.obstacle();
+        let (a, b, _, _) = sweep.motion();
+        let (ta, tb, steps) = (piece.ta, piece.tb, piece.steps);
+        let speed = sweep.speed();
         let size = a.abs().max_element().max(b.abs().max_element())
             + o.origin().abs().max_element()
             + o.reach();
@@ -277,12 +218,7 @@ fn first_below_on_chord(
     tb: f64,
     c: &Check,
 ) -> (f64, usize) {
-    let n = (p.distance(q) / c.step).ceil();
-    let n = if n.is_finite() {
-        (n as usize).clamp(1, MAX_SUBSTEPS)
-    } else {
-        MAX_SUBSTEPS
-    };
+    let n = substeps_for(p.distance(q), c.step);
     let mut cost = 0;
     for k in 0..n {
         let (sa, sb) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
@@ -307,7 +243,7 @@ pub fn clearance(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, need:
         &Check {
             need,
             cap: f64::INFINITY,
-            step: 0.02,
+            step: SUBSTEP_MOVE,
             conservative: false,
         },
     )

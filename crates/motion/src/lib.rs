@@ -5,8 +5,10 @@
 //! midpoint) along a continuous [`Trajectory`] and optionally spins the shape about it; a
 //! [`MovingObstacle`] pairs it with the shape at t = 0 and gives the obstacle at any time.
 //! Every pose is a closed form or an interpolation of samples ([`Track`]), so ground truth
-//! never drifts. [`clearance`] measures how close a robot moving straight comes to a moving
-//! obstacle over a time interval: the collision judge and the loop's safety check.
+//! never drifts. [`sweep`] walks a robot moving straight against a moving obstacle, in the
+//! obstacle's frame, and decides the point robot's collisions exactly on it; [`clearance`]
+//! measures on the same sweep how close the robot comes: the collision judge and the loop's
+//! safety check both use the two.
 //!
 //! ```
 //! use ppide_geometry::{DVec2, Obstacle, Segment};
@@ -24,6 +26,7 @@
 //! Depends only on ppide-geometry; no IO.
 
 pub mod clearance;
+pub mod sweep;
 mod track;
 
 pub use track::{Track, TrackError};
