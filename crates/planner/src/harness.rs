@@ -172,6 +172,61 @@ impl Tally {
     }
 }
 
+/// The harness's clock: where and when each round starts, from the motions executed so far.
+/// A round starts where the last one's motion ended, a round length after it started (or at
+/// the arrival, which ends the run); rounds stop at the goal or at the time limit.
+/// [`run_with`] and [`judge_plan`] both step through rounds with it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoundClock {
+    /// The round to play next (0-based): the rounds played so far.
+    pub index: usize,
+    /// When it starts, s.
+    pub t: f64,
+    /// Where the robot is then.
+    pub pos: DVec2,
+    /// Whether the robot has reached the goal.
+    pub reached: bool,
+    round: f64,
+    time_limit: f64,
+    goal: DVec2,
+}
+
+impl RoundClock {
+    /// At t = 0, the robot at the start.
+    pub fn new(problem: &DynamicProblem) -> RoundClock {
+        RoundClock {
+            index: 0,
+            t: 0.0,
+            pos: problem.start,
+            reached: false,
+            round: problem.round,
+            time_limit: problem.time_limit,
+            goal: problem.goal,
+        }
+    }
+
+    /// Whether another round is played.
+    pub fn running(&self) -> bool {
+        !self.reached && self.t < self.time_limit
+    }
+
+    /// When the next round ends, unless the robot arrives earlier, s.
+    pub fn round_end(&self) -> f64 {
+        self.t + self.round
+    }
+
+    /// Moves on past a round whose executed motion is `motion`; returns its arrival at the
+    /// goal, if it arrives.
+    pub fn advance(&mut self, motion: &TimedPath) -> Option<f64> {
+        let arrival = motion.arrival(self.goal);
+        self.index += 1;
+        self.reached = arrival.is_some();
+        self.pos = motion.end().1;
+        self.t = arrival.unwrap_or(self.t + self.round);
+        arrival
+    }
+}
+
 /// Runs a controller through a problem; with `trace`, also returns every round.
 ///
 /// Each round the controller's motion is checked against the contract ([`check_contract`]);
@@ -188,9 +243,10 @@ pub fn run_with(
         round_times: Vec::new(),
     };
     let mut rounds = Vec::new();
-    let (mut t, mut pos) = (0.0, problem.start);
-    while !tally.report.reached && t < problem.time_limit {
-        let index = tally.report.rounds;
+    let mut clock = RoundClock::new(problem);
+    clock.reached = tally.report.reached;
+    while clock.running() {
+        let (index, t, pos) = (clock.index, clock.t, clock.pos);
         tally.report.rounds += 1;
         let d = controller.decide(problem, t, pos);
         if let Err(v) = check_contract(&d.motion, index, t, pos, problem) {
@@ -204,14 +260,12 @@ pub fn run_with(
         }
         let motion = &d.motion;
         let verdict = judge(&problem.obstacles, motion, problem.radius);
-        let arrival = motion.arrival(problem.goal);
-        tally.report.reached = arrival.is_some();
+        let arrival = clock.advance(motion);
+        tally.report.reached = clock.reached;
         tally.add(&d, motion, &verdict);
         if trace {
             rounds.push(trace_round(problem, &d, motion, t, pos, verdict.collisions));
         }
-        pos = motion.end().1;
-        t = arrival.unwrap_or(t + problem.round);
         if arrival.is_some() {
             tally.report.outcome = RunOutcome::Reached;
         } else if d.hopeless {
@@ -219,9 +273,39 @@ pub fn run_with(
             break;
         }
     }
-    let report = tally.finish(problem, t);
-    let trace = trace.then(|| whole_trace(problem, &report, rounds, pos, t));
+    let report = tally.finish(problem, clock.t);
+    let trace = trace.then(|| whole_trace(problem, &report, rounds, clock.pos, clock.t));
     (report, trace)
+}
+
+/// What the judge says of a planned trajectory executed round by round as [`run_with`] executes
+/// a controller that follows it (the same rounds, cut by [`TimedPath::round_of`], the same
+/// judge, the problem's radius).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PlanVerdict {
+    /// Collision-free, and it arrives within the time limit.
+    Clear,
+    /// The first collision of the first round that has one (the lowest obstacle index there).
+    Collision(ppide_trace::Collision),
+    /// Collision-free, but the run would stop at the time limit before the arrival.
+    Late,
+}
+
+/// Judges a planned trajectory that ends on the goal as the harness would execute it
+/// ([`PlanVerdict`]); it stops at the first collision.
+pub fn judge_plan(problem: &DynamicProblem, plan: &TimedPath) -> PlanVerdict {
+    let mut clock = RoundClock::new(problem);
+    while clock.running() {
+        let motion = plan.round_of(problem.goal, clock.t, clock.pos, clock.round_end());
+        let judged = judge(&problem.obstacles, &motion, problem.radius);
+        if let Some(c) = judged.collisions.first() {
+            return PlanVerdict::Collision(*c);
+        }
+        if clock.advance(&motion).is_some() {
+            return PlanVerdict::Clear;
+        }
+    }
+    PlanVerdict::Late
 }
 
 fn trace_round(

@@ -234,7 +234,9 @@ pub fn run(problem: &DynamicProblem, cfg: &SimConfig, trace: bool) -> (RunReport
 }
 
 mod harness;
-pub use harness::{MOVE_SLACK, SPEED_SLACK, check_contract, run_with};
+pub use harness::{
+    MOVE_SLACK, PlanVerdict, RoundClock, SPEED_SLACK, check_contract, judge_plan, run_with,
+};
 
 /// The median of sorted values (`None` for none).
 pub fn median(sorted: &[f64]) -> Option<f64> {

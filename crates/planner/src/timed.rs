@@ -92,6 +92,31 @@ impl TimedPath {
         TimedPath { samples }
     }
 
+    /// The round from `t` to `end` of this planned trajectory, which ends on `goal`, as a
+    /// controller that follows it hands it to the harness: starting exactly at `(t, pos)`
+    /// (where the harness has the robot), with the samples inside the round, and stopping at
+    /// the arrival, the last sample, kept exactly so that the harness sees the goal (arriving
+    /// exactly at `end` is arriving in this round).
+    pub fn round_of(&self, goal: DVec2, t: f64, pos: DVec2, end: f64) -> TimedPath {
+        let s = &self.samples;
+        let mut out = vec![(t, pos)];
+        let last = s.len() - 1;
+        for (k, &(ts, p)) in s.iter().enumerate() {
+            if ts <= t {
+                continue;
+            }
+            if ts >= end && !(k == last && ts <= end) {
+                break;
+            }
+            out.push((ts, p));
+            if k == last && p == goal {
+                return TimedPath { samples: out };
+            }
+        }
+        out.push((end, self.position(end)));
+        TimedPath { samples: out }
+    }
+
     /// The same path, standing at its end until `t1`.
     pub fn hold_until(mut self, t1: f64) -> TimedPath {
         let (t, at) = self.end();
@@ -174,6 +199,25 @@ mod tests {
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)
+    }
+
+    #[test]
+    fn rounds_of_a_plan_start_where_the_robot_is_and_stop_on_the_goal() {
+        let goal = v(2., 0.);
+        let plan = TimedPath::from_samples(vec![(0.0, v(0., 0.)), (1.5, v(0., 0.)), (3.5, goal)]);
+        let r0 = plan.round_of(goal, 0.0, v(0., 0.), 1.0);
+        assert_eq!(r0.samples(), &[(0.0, v(0., 0.)), (1.0, v(0., 0.))]);
+        let r1 = plan.round_of(goal, 1.0, v(0., 0.), 2.0);
+        assert_eq!(
+            r1.samples(),
+            &[(1.0, v(0., 0.)), (1.5, v(0., 0.)), (2.0, v(0.5, 0.))]
+        );
+        let r3 = plan.round_of(goal, 3.0, v(1.5, 0.), 4.0);
+        assert_eq!(r3.end(), (3.5, goal));
+        assert_eq!(r3.arrival(goal), Some(3.5));
+        // Arriving exactly at the round's end is arriving in that round.
+        let r = plan.round_of(goal, 2.5, v(1.0, 0.), 3.5);
+        assert_eq!(r.arrival(goal), Some(3.5));
     }
 
     #[test]

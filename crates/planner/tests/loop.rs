@@ -189,3 +189,33 @@ fn a_receding_trace_holds_the_planned_trajectory_and_the_prediction_sets_and_a_t
             .all(|r| r.planned.is_empty() && r.sets.is_empty())
     );
 }
+
+#[test]
+fn a_plan_is_judged_round_by_round_as_the_harness_executes_it() {
+    use ppide_planner::{PlanVerdict, TimedPath, judge_plan};
+    // A wall falling at 4 m/s across x = 20 covers the robot's line y = 50 from t = 2.5 to 12.5.
+    let p = scene(
+        r#"{"workspace": {"min": [0, 0], "max": [100, 100]}, "start": [5.6, 50], "goal": [25, 50],
+            "round": 0.5, "time_limit": 30,
+            "obstacles": [{"kind": "segment", "vertices": [[20, 60], [20, 100]],
+                           "motion": {"type": "linear", "velocity": [0, -4]}}]}"#,
+    );
+    assert_eq!(p.speed, 3.0);
+    let (start, goal) = (p.start, p.goal);
+    let straight = |depart: f64| {
+        let arrive = depart + start.distance(goal) / p.speed;
+        TimedPath::from_samples(vec![(0.0, start), (depart, start), (arrive, goal)])
+    };
+    // Leaving at once, the robot reaches x = 20 at t = 4.8, inside the wall's passage.
+    let PlanVerdict::Collision(c) = judge_plan(&p, &straight(0.0)) else {
+        panic!("no collision")
+    };
+    assert_eq!(c.obstacle, 0);
+    assert!(c.moving);
+    // The judge reports the start of the piece that hits: the round in which it crosses.
+    assert!(c.time > 4.8 - p.round && c.time <= 4.8, "{c:?}");
+    // Leaving at t = 8, it crosses at 12.8, after the wall has passed: clear.
+    assert_eq!(judge_plan(&p, &straight(8.0)), PlanVerdict::Clear);
+    // Leaving after the time limit, it is late.
+    assert_eq!(judge_plan(&p, &straight(31.0)), PlanVerdict::Late);
+}

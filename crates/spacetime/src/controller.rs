@@ -2,7 +2,6 @@
 //! harness each round's piece of the trajectory, so that the run is executed, judged, reported
 //! and traced exactly like PPIDE's.
 
-use crate::trajectory::round_motion;
 use crate::{NoTrajectory, ReferencePlan, ReferenceSettings, plan};
 use ppide_geometry::DVec2;
 use ppide_planner::{
@@ -72,7 +71,7 @@ impl Controller for Reference {
                 let mut path = vec![pos];
                 path.extend(s.iter().filter(|x| x.0 > t).map(|x| x.1));
                 path.dedup();
-                (round_motion(s, problem.goal, t, pos, end), path)
+                (p.motion.round_of(problem.goal, t, pos, end), path)
             }
             Err(_) => (TimedPath::wait(pos, t, end), Vec::new()),
         };

@@ -53,19 +53,17 @@
 
 mod batch;
 mod controller;
-mod trajectory;
 
 pub use batch::{Comparison, SeededReference, Yardstick, compare, compare_with, reference_batch};
 pub use controller::{Reference, ReferenceRun, reference_run, reference_run_with};
 pub use ppide_sipp::Moves;
 
 use ppide_geometry::Workspace;
-use ppide_planner::TimedPath;
+use ppide_planner::{PlanVerdict, TimedPath, judge_plan};
 use ppide_scene::DynamicProblem;
 use ppide_sipp::{Among, Bounds, Field, FieldFrame, Hop, Lattice, Need, Target};
 use serde::Serialize;
 use std::fmt;
-use trajectory::Verdict;
 
 /// The planner name the reference's reports and records carry. It plans once, with every
 /// obstacle's true future: tables print `n/a` for its predictor, safety mode, unsafe rounds and
@@ -336,19 +334,23 @@ fn finish(
     let short = ppide_sipp::shorten(among, &coarse, true);
     let mut refusal = None;
     for s in [short, coarse] {
-        match trajectory::verdict(problem, &s) {
-            Verdict::Clear => {
+        let motion = TimedPath::from_samples(s);
+        match judge_plan(problem, &motion) {
+            PlanVerdict::Clear => {
                 return Ok(ReferencePlan {
-                    arrival: s[s.len() - 1].0,
-                    motion: TimedPath::from_samples(s),
+                    arrival: motion.end().0,
+                    motion,
                     lattice_arrival,
                     stats,
                 });
             }
-            Verdict::Collision(time, obstacle) => {
-                refusal.get_or_insert(NoTrajectory::Rejected { time, obstacle });
+            PlanVerdict::Collision(c) => {
+                refusal.get_or_insert(NoTrajectory::Rejected {
+                    time: c.time,
+                    obstacle: c.obstacle,
+                });
             }
-            Verdict::Late => {
+            PlanVerdict::Late => {
                 refusal.get_or_insert(NoTrajectory::Unreachable {
                     time_limit: problem.time_limit,
                 });
