@@ -33,7 +33,12 @@ fn simulate_spacetime_reaches_without_collision_and_traces_its_motion() {
     );
     let r = json(&stdout(&o));
     assert_eq!(r["planner"], "spacetime");
-    assert_eq!(r["predictor"], "oracle");
+    // It knows the future, plans once and senses nothing: no predictor, safety mode or noise,
+    // and no per-round compute figures.
+    for absent in ["predictor", "safety", "sensor_noise"] {
+        assert!(r.get(absent).is_none(), "{absent} in {r}");
+    }
+    assert_eq!(r["round_micros_median"], serde_json::Value::Null);
     assert_eq!(r["margin"], 0.0);
     assert_eq!(r["reached"], true);
     assert_eq!(r["collisions"], 0);

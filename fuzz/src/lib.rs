@@ -235,7 +235,7 @@ fn simulate(scenario: &Scenario, problem: DynamicProblem, len: usize) {
         let name = config.label.as_str();
         check_report(&report, name);
         let trace = trace.expect("run(.., true) returns a trace");
-        assert!(trace.rounds.len() == report.rounds, "{name}: trace rounds");
+        assert!(trace.rounds.len() == report.result.rounds, "{name}: trace rounds");
         check_trace_round_trip(&trace, name);
         for (k, r) in trace.rounds.iter().enumerate() {
             for (i, p) in r.predicted_poses.iter().enumerate() {
@@ -275,32 +275,32 @@ fn simulate(scenario: &Scenario, problem: DynamicProblem, len: usize) {
 /// contract.
 fn check_report(report: &RunReport, name: &str) {
     assert!(
-        report.rounds as f64 <= MAX_ROUNDS + 1.0,
+        report.result.rounds as f64 <= MAX_ROUNDS + 1.0,
         "{name}: {} rounds",
-        report.rounds
+        report.result.rounds
     );
     assert_ne!(
-        report.outcome,
+        report.result.outcome,
         RunOutcome::ContractViolation,
         "{name}: our controller broke the contract: {:?}",
-        report.violation
+        report.result.violation
     );
     // Optional figures: `None` and NaN both serialise as null, so check the values.
     for (field, x) in [
-        ("optimum_ratio", report.optimum_ratio),
-        ("min_clearance", report.min_clearance),
-        ("ratio", report.ratio),
-        ("plan_micros_median", report.plan_micros_median),
-        ("round_micros_median", report.round_micros_median),
-        ("round_micros_max", report.round_micros_max),
+        ("optimum_ratio", report.result.optimum_ratio),
+        ("min_clearance", report.result.min_clearance),
+        ("ratio", report.result.ratio),
+        ("plan_micros_median", report.timings.plan_micros_median),
+        ("round_micros_median", report.timings.round_micros_median),
+        ("round_micros_max", report.timings.round_micros_max),
     ] {
         assert!(x.is_none_or(f64::is_finite), "{name}: {field} {x:?}");
     }
     assert!(
-        report.collisions == 0 || report.min_clearance.is_some(),
+        report.result.collisions == 0 || report.result.min_clearance.is_some(),
         "{name}: collisions without a clearance"
     );
-    assert_eq!(report.ratio.is_some(), report.reached, "{name}: R iff arrived");
+    assert_eq!(report.result.ratio.is_some(), report.result.reached, "{name}: R iff arrived");
     let report_json = serde_json::to_value(report).expect("a report serialises");
     assert_finite(&report_json, &format!("{name}: report"));
 }
@@ -335,17 +335,22 @@ fn reference(problem: &DynamicProblem) {
     let (run, _) = ppide_spacetime::reference_run_with(problem, &settings, false);
     check_report(&run.report, "spacetime");
     if let Some(f) = &run.failure {
-        assert!(!f.contains("a bug"), "spacetime: {f}");
+        // The judge refusing the planned trajectory is a bug; the other reasons are the
+        // problem's.
+        assert!(
+            !matches!(f, ppide_spacetime::NoTrajectory::Rejected { .. }),
+            "spacetime: {f}"
+        );
         return;
     }
     let r = &run.report;
-    assert!(r.reached, "spacetime: planned but did not arrive: {r:?}");
-    assert_eq!(r.collisions, 0, "spacetime: the judge found collisions: {r:?}");
+    assert!(r.result.reached, "spacetime: planned but did not arrive: {r:?}");
+    assert_eq!(r.result.collisions, 0, "spacetime: the judge found collisions: {r:?}");
     let straight = problem.start.distance(problem.goal) / problem.speed;
     assert!(
-        r.travel_time >= straight * (1.0 - 1e-9),
+        r.result.travel_time >= straight * (1.0 - 1e-9),
         "spacetime: arrived in {} s, faster than the straight line's {straight} s",
-        r.travel_time
+        r.result.travel_time
     );
 }
 
@@ -442,6 +447,26 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The trace seeds reach the drawing: each parses as a trace and passes `check_trace`, but
+    /// for those named for what they break (a seed the parser refuses exercises only the
+    /// parser; all of them did, before they were given the radius and margin a trace holds).
+    #[test]
+    fn trace_seeds_parse_unless_named_for_what_they_break() {
+        let mut drawn = 0;
+        for file in inputs("corpus/trace") {
+            let name = file.file_name().unwrap().to_string_lossy().into_owned();
+            let text = std::fs::read_to_string(&file).unwrap();
+            let parsed = serde_json::from_str::<Trace>(&text);
+            if name.starts_with("truncated-") {
+                assert!(parsed.is_err(), "{name} parses");
+                continue;
+            }
+            let trace = parsed.unwrap_or_else(|e| panic!("{name}: {e}"));
+            drawn += usize::from(ppide_viz::check_trace(&trace, None).is_ok());
+        }
+        assert!(drawn >= 13, "only {drawn} trace seeds reach the drawing");
     }
 
     /// The seed for issue #8's smoothing case admits the path it is about.

@@ -53,7 +53,7 @@ impl Runner {
     fn labels(&self) -> (String, String, String) {
         match self {
             Runner::Loop(c) => (
-                c.label.clone(),
+                c.method.clone(),
                 c.forecast.name().to_string(),
                 c.safety.to_string(),
             ),
@@ -160,12 +160,12 @@ impl Outcome {
             cpu_seconds,
         };
         for r in &reports {
-            if r.collisions > 0 {
+            if r.result.collisions > 0 {
                 o.collision += 1;
-            } else if r.reached {
+            } else if r.result.reached {
                 o.success += 1;
-                o.times.push(r.travel_time);
-                o.late += usize::from(r.travel_time > CROWDNAV_EFFECTIVE_LIMIT);
+                o.times.push(r.result.travel_time);
+                o.late += usize::from(r.result.travel_time > CROWDNAV_EFFECTIVE_LIMIT);
             } else {
                 o.timeout += 1;
             }

@@ -287,14 +287,14 @@ impl Row {
             min_clearance: f64::INFINITY,
         };
         for r in reports {
-            row.success += usize::from(r.reached && r.collisions == 0);
-            row.collided += usize::from(r.collisions > 0);
-            if r.reached {
-                row.times.push(r.travel_time);
+            row.success += usize::from(r.result.reached && r.result.collisions == 0);
+            row.collided += usize::from(r.result.collisions > 0);
+            if r.result.reached {
+                row.times.push(r.result.travel_time);
             }
             row.min_clearance = row
                 .min_clearance
-                .min(r.min_clearance.unwrap_or(f64::INFINITY));
+                .min(r.result.min_clearance.unwrap_or(f64::INFINITY));
         }
         row
     }

@@ -9,7 +9,7 @@ use ppide_astar::GridAstar;
 use ppide_planner::bench::{BatchRun, SETUP, Setup, Summary, batch, shown, summarize};
 use ppide_planner::{Forecast, Safety, SimConfig};
 use ppide_predict::{PredictorKind, Settings};
-use ppide_records::{BenchSetup, TABLE3_HEADER, of_the_loop, pct, table3_row};
+use ppide_records::{BenchSetup, TABLE3_HEADER, or_na, pct, table3_row};
 use ppide_spacetime::{Comparison, SeededReference, Yardstick, compare, compare_with};
 use std::collections::HashMap;
 use std::fmt::Write;
@@ -217,7 +217,7 @@ impl Outcome {
     fn of(runs: &[BatchRun], verdicts: &HashMap<u64, Yardstick>) -> Outcome {
         Outcome {
             summary: summarize(runs),
-            ratios: runs.iter().filter_map(|r| r.report.ratio).collect(),
+            ratios: runs.iter().filter_map(|r| r.report.result.ratio).collect(),
             vs: compare_with(runs, |s| verdicts.get(&s).copied()),
         }
     }
@@ -321,17 +321,24 @@ pub fn smoke_markdown() -> String {
 
 /// The compute-time row of a summary (measured when the records were made).
 fn timing_row(n: usize, s: &Summary) -> String {
+    let t = &s.timings;
     format!(
         "| {n} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-        s.planner,
-        of_the_loop(s, &s.predictor),
-        of_the_loop(s, &s.safety),
-        s.radius,
-        s.sensor_noise,
-        shown(s.mean_plan_micros.map(|x| x / 1000.0), 3),
-        of_the_loop(s, &shown(s.median_round_plan_micros, 1)),
-        of_the_loop(s, &shown(s.median_round_micros, 1)),
-        of_the_loop(s, &shown(s.mean_predict_micros.map(|x| x / 1000.0), 3))
+        s.setup.planner,
+        or_na(s.setup.predictor.as_deref()),
+        or_na(s.setup.safety),
+        s.setup.radius,
+        or_na(s.setup.sensor_noise),
+        shown(t.mean_plan_micros.map(|x| x / 1000.0), 3),
+        shown(t.median_round_plan_micros, 1),
+        shown(t.median_round_micros, 1),
+        // Prediction time applies only to a planner that predicts.
+        or_na(
+            s.setup
+                .predictor
+                .as_ref()
+                .map(|_| shown(t.mean_predict_micros.map(|x| x / 1000.0), 3))
+        )
     )
 }
 
@@ -442,12 +449,22 @@ fn r_histogram((n, v): (usize, usize), results: &[Outcome]) -> (String, String) 
         .iter()
         .map(|o| (&o.summary, &o.ratios))
         .filter(|(s, _)| {
-            s.radius == 0.0 && s.sensor_noise == 0.0 && s.predictor != Forecast::Oracle.name()
+            s.setup.radius == 0.0
+                && s.setup.sensor_noise == Some(0.0)
+                && s.setup
+                    .predictor
+                    .as_deref()
+                    .is_some_and(|p| p != Forecast::Oracle.name())
         })
-        .filter(|(s, _)| s.safety != Safety::Snapshot)
+        .filter(|(s, _)| s.setup.safety.is_some_and(|m| m != Safety::Snapshot))
         .map(|(s, r)| {
             (
-                format!("{} + {}, {}", s.planner, s.predictor, s.safety),
+                format!(
+                    "{} + {}, {}",
+                    s.setup.planner,
+                    or_na(s.setup.predictor.as_deref()),
+                    or_na(s.setup.safety)
+                ),
                 r.clone(),
             )
         })
@@ -484,11 +501,11 @@ fn margin_markdown(records: &RecordSet, sims: u64) -> Result<String, String> {
                     out,
                     "| {} | {} | {} | {m} | {} | {} | {} |",
                     size.0,
-                    s.planner,
-                    s.predictor,
-                    pct(s.collision_free_rate),
-                    s.collisions,
-                    shown(s.mean_travel_time, 1)
+                    s.setup.planner,
+                    or_na(s.setup.predictor.as_deref()),
+                    pct(s.outcome.collision_free_rate),
+                    s.outcome.collisions,
+                    shown(s.outcome.mean_travel_time, 1)
                 );
             }
         }
@@ -531,11 +548,11 @@ fn sweep_markdown(records: &RecordSet, sims: u64) -> Result<(String, String), St
                 let _ = write!(
                     out,
                     " {} / {} / {} |",
-                    pct(s.success_rate),
-                    pct(s.collision_free_rate),
-                    shown(s.mean_ratio, 3)
+                    pct(s.outcome.success_rate),
+                    pct(s.outcome.collision_free_rate),
+                    shown(s.outcome.mean_ratio, 3)
                 );
-                points.push((f, s.collision_free_rate));
+                points.push((f, s.outcome.collision_free_rate));
             }
             curves.push(Series {
                 name: format!("{name}, {safety}"),

@@ -589,12 +589,12 @@ pub fn compare_default(out: &std::path::Path) -> Result<(), Failure> {
     out!("");
     out!(
         "dynamic default (the same obstacles moving; PPIDE, BP, receding-horizon safety): reached {}, {} rounds, {:.1} s, R = {}, {} collisions, min clearance {} m",
-        report.reached,
-        report.rounds,
-        report.travel_time,
-        shown(report.ratio, 4),
-        report.collisions,
-        shown(report.min_clearance, 2)
+        report.result.reached,
+        report.result.rounds,
+        report.result.travel_time,
+        shown(report.result.ratio, 4),
+        report.result.collisions,
+        shown(report.result.min_clearance, 2)
     );
     std::fs::create_dir_all(out).map_err(|e| Failure::output(format!("{}: {e}", out.display())))?;
     let at = |name: &str| out.join(name).to_string_lossy().into_owned();

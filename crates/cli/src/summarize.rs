@@ -4,7 +4,7 @@
 use crate::Failure;
 use clap::Args;
 use ppide_planner::bench::{shown, summarize};
-use ppide_records::{BenchSetup, Records, merge};
+use ppide_records::{BenchSetup, Records, merge, or_na};
 use std::io::Read;
 
 /// The options of `ppide summarize`.
@@ -122,19 +122,19 @@ pub fn print_summary(setup: &BenchSetup, records: &Records) -> Result<(), Failur
         let s = summarize(&records.batch_runs(p));
         out!(
             "{:<9} {:<7} {:<9} {:>7.1}% {:>8.1}% {:>10} {:>9} {:>7} {:>7} {:>7} {:>9} {:>10} {:>10}",
-            s.planner,
-            s.predictor,
-            s.safety,
-            100.0 * s.success_rate,
-            100.0 * s.collision_free_rate,
-            s.collisions,
-            shown(s.min_clearance, 3),
-            s.unsafe_rounds,
-            shown(s.mean_ratio, 4),
-            shown(s.mean_optimum_ratio, 4),
-            shown(s.mean_travel_time, 1),
-            shown(s.median_round_plan_micros, 1),
-            shown(s.median_round_micros, 1)
+            s.setup.planner,
+            or_na(s.setup.predictor.as_deref()),
+            or_na(s.setup.safety),
+            100.0 * s.outcome.success_rate,
+            100.0 * s.outcome.collision_free_rate,
+            s.outcome.collisions,
+            shown(s.outcome.min_clearance, 3),
+            s.outcome.unsafe_rounds,
+            shown(s.outcome.mean_ratio, 4),
+            shown(s.outcome.mean_optimum_ratio, 4),
+            shown(s.outcome.mean_travel_time, 1),
+            shown(s.timings.median_round_plan_micros, 1),
+            shown(s.timings.median_round_micros, 1)
         );
     }
     if setup.reference {
@@ -188,9 +188,9 @@ fn print_yardstick(records: &Records) -> Result<(), Failure> {
         };
         out!(
             "{:<9} {:<7} {:<9} {:>8} {:>14} {:>12} {:>20} {:>16}",
-            s.planner,
-            s.predictor,
-            s.safety,
+            s.setup.planner,
+            or_na(s.setup.predictor.as_deref()),
+            or_na(s.setup.safety),
             c.compared,
             shown(c.mean_time_ratio, 4),
             shown(c.median_time_ratio, 4),

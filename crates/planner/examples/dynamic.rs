@@ -43,14 +43,14 @@ fn main() {
         let trace = trace.expect("asked for");
         println!(
             "{name}: reached {}, {} rounds, {:.1} s, R = {}, {} collisions, min clearance {} m",
-            report.reached,
-            report.rounds,
-            report.travel_time,
-            ppide_planner::bench::shown(report.ratio, 4),
-            report.collisions,
-            ppide_planner::bench::shown(report.min_clearance, 2)
+            report.result.reached,
+            report.result.rounds,
+            report.result.travel_time,
+            ppide_planner::bench::shown(report.result.ratio, 4),
+            report.result.collisions,
+            ppide_planner::bench::shown(report.result.min_clearance, 2)
         );
-        assert_eq!(trace.rounds.len(), report.rounds);
-        assert!(report.reached, "{name}: the goal is reachable");
+        assert_eq!(trace.rounds.len(), report.result.rounds);
+        assert!(report.result.reached, "{name}: the goal is reachable");
     }
 }

@@ -1,6 +1,6 @@
 //! Batches of random dynamic runs: `ppide bench` and Table 3.
 
-use crate::{RunReport, SimConfig, median, run};
+use crate::{RunReport, RunSetup, SimConfig, median, run};
 use ppide_scene::{DynamicProblem, GenError, GenParams, generate};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -88,22 +88,25 @@ pub fn batch(
         .collect())
 }
 
-/// A batch summarised as in the paper's Table 3 and beyond. A figure over no runs (a mean over
-/// no arrival, a clearance with no obstacle ever present) is `None`, printed "n/a".
+/// A batch summarised as in the paper's Table 3 and beyond: the runs' setup (that of the first
+/// run), what they achieved and what they cost, one flat JSON object. A figure over no runs (a
+/// mean over no arrival, a clearance with no obstacle ever present) is `None`, printed "n/a".
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
-    /// The planner's name.
-    pub planner: String,
-    /// The predictor.
-    pub predictor: String,
-    /// The safety mode.
-    pub safety: crate::Safety,
-    /// The robot's radius, m.
-    pub radius: f64,
-    /// The margin, m.
-    pub margin: f64,
-    /// The sensing noise, m.
-    pub sensor_noise: f64,
+    /// What the runs were.
+    #[serde(flatten)]
+    pub setup: RunSetup,
+    /// What they achieved.
+    #[serde(flatten)]
+    pub outcome: BatchOutcome,
+    /// What they cost.
+    #[serde(flatten)]
+    pub timings: BatchTimings,
+}
+
+/// What a batch's runs achieved.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BatchOutcome {
     /// Runs.
     pub runs: usize,
     /// Share of runs that reached the goal.
@@ -124,6 +127,12 @@ pub struct Summary {
     pub mean_optimum_ratio: Option<f64>,
     /// Mean travel time over the runs that reached the goal, simulated s.
     pub mean_travel_time: Option<f64>,
+}
+
+/// What a batch's runs cost in compute (`None` over no runs; the per-round figures also for a
+/// planner that does not plan round by round).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BatchTimings {
     /// Mean planning compute time per run, µs.
     pub mean_plan_micros: Option<f64>,
     /// Median planning compute time per run, µs.
@@ -153,32 +162,33 @@ fn sorted(values: impl IntoIterator<Item = f64>) -> Vec<f64> {
 
 /// Summarises one configuration's runs.
 pub fn summarize(runs: &[BatchRun]) -> Summary {
-    let all = || runs.iter().map(|r| &r.report);
+    let all = || runs.iter().map(|r| &r.report.result);
     let ok = || all().filter(|r| r.reached);
     let share = |k: usize| k as f64 / runs.len().max(1) as f64;
-    let first = runs.first().map(|r| &r.report);
+    let time = || runs.iter().map(|r| &r.report.timings);
     Summary {
-        planner: first.map_or(String::new(), |r| r.planner.clone()),
-        predictor: first.map_or(String::new(), |r| r.predictor.clone()),
-        safety: first.map_or(crate::Safety::Snapshot, |r| r.safety),
-        radius: first.map_or(0.0, |r| r.radius),
-        margin: first.map_or(0.0, |r| r.margin),
-        sensor_noise: first.map_or(0.0, |r| r.sensor_noise),
-        runs: runs.len(),
-        success_rate: share(ok().count()),
-        collision_free_rate: share(all().filter(|r| r.collisions == 0).count()),
-        collisions: all().map(|r| r.collisions).sum(),
-        min_clearance: all().filter_map(|r| r.min_clearance).reduce(f64::min),
-        unsafe_rounds: all().map(|r| r.unsafe_rounds).sum(),
-        self_check_failures: all().map(|r| r.self_check_failures).sum(),
-        mean_ratio: mean(ok().filter_map(|r| r.ratio)),
-        mean_optimum_ratio: mean(ok().filter_map(|r| r.optimum_ratio)),
-        mean_travel_time: mean(ok().map(|r| r.travel_time)),
-        mean_plan_micros: mean(all().map(|r| r.plan_micros)),
-        median_plan_micros: median(&sorted(all().map(|r| r.plan_micros))),
-        median_round_plan_micros: median(&sorted(all().filter_map(|r| r.plan_micros_median))),
-        median_round_micros: median(&sorted(all().filter_map(|r| r.round_micros_median))),
-        mean_predict_micros: mean(all().map(|r| r.predict_micros)),
+        setup: runs
+            .first()
+            .map_or_else(RunSetup::default, |r| r.report.setup.clone()),
+        outcome: BatchOutcome {
+            runs: runs.len(),
+            success_rate: share(ok().count()),
+            collision_free_rate: share(all().filter(|r| r.collisions == 0).count()),
+            collisions: all().map(|r| r.collisions).sum(),
+            min_clearance: all().filter_map(|r| r.min_clearance).reduce(f64::min),
+            unsafe_rounds: all().map(|r| r.unsafe_rounds).sum(),
+            self_check_failures: all().map(|r| r.self_check_failures).sum(),
+            mean_ratio: mean(ok().filter_map(|r| r.ratio)),
+            mean_optimum_ratio: mean(ok().filter_map(|r| r.optimum_ratio)),
+            mean_travel_time: mean(ok().map(|r| r.travel_time)),
+        },
+        timings: BatchTimings {
+            mean_plan_micros: mean(time().map(|r| r.plan_micros)),
+            median_plan_micros: median(&sorted(time().map(|r| r.plan_micros))),
+            median_round_plan_micros: median(&sorted(time().filter_map(|r| r.plan_micros_median))),
+            median_round_micros: median(&sorted(time().filter_map(|r| r.round_micros_median))),
+            mean_predict_micros: mean(time().map(|r| r.predict_micros)),
+        },
     }
 }
 
@@ -200,7 +210,11 @@ mod tests {
         assert_eq!(shown(Some(1.23456), 2), "1.23");
         let s = summarize(&[]);
         assert_eq!(
-            (s.mean_ratio, s.min_clearance, s.median_round_micros),
+            (
+                s.outcome.mean_ratio,
+                s.outcome.min_clearance,
+                s.timings.median_round_micros
+            ),
             (None, None, None)
         );
     }

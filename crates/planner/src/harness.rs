@@ -6,7 +6,7 @@ use crate::{Controller, Decision, TimedPath, median, optimum_ratio};
 use ppide_geometry::{DVec2, Obstacle};
 use ppide_motion::Pose;
 use ppide_scene::DynamicProblem;
-use ppide_trace::{RunOutcome, RunReport, Trace, TraceRound, Violation};
+use ppide_trace::{RunOutcome, RunReport, RunResult, RunTimings, Trace, TraceRound, Violation};
 
 fn arr(p: DVec2) -> [f64; 2] {
     [p.x, p.y]
@@ -81,42 +81,34 @@ pub fn check_contract(
 }
 
 fn empty_report(problem: &DynamicProblem, c: &dyn Controller) -> RunReport {
-    let info = c.info();
     let at_goal = problem.start == problem.goal;
     RunReport {
-        planner: info.planner,
-        predictor: info.predictor,
-        safety: info.safety,
-        radius: problem.radius,
-        margin: info.margin,
-        sensor_noise: info.sensor_noise,
-        reached: at_goal,
-        outcome: if at_goal {
-            RunOutcome::Reached
-        } else {
-            RunOutcome::TimeLimit
+        setup: c.setup(problem),
+        result: RunResult {
+            reached: at_goal,
+            outcome: if at_goal {
+                RunOutcome::Reached
+            } else {
+                RunOutcome::TimeLimit
+            },
+            violation: None,
+            collisions: 0,
+            collisions_moving: 0,
+            collisions_waiting: 0,
+            min_clearance: None,
+            rounds: 0,
+            waits: 0,
+            unsafe_rounds: 0,
+            swept_fallbacks: 0,
+            implausible_predictions: 0,
+            travel_time: 0.0,
+            length: 0.0,
+            ratio: None,
+            optimum_ratio: optimum_ratio(problem),
+            self_check_failures: 0,
+            collision_list: Vec::new(),
         },
-        violation: None,
-        collisions: 0,
-        collisions_moving: 0,
-        collisions_waiting: 0,
-        min_clearance: None,
-        rounds: 0,
-        waits: 0,
-        unsafe_rounds: 0,
-        swept_fallbacks: 0,
-        implausible_predictions: 0,
-        travel_time: 0.0,
-        length: 0.0,
-        ratio: None,
-        optimum_ratio: optimum_ratio(problem),
-        plan_micros: 0.0,
-        plan_micros_median: None,
-        round_micros_median: None,
-        round_micros_max: None,
-        self_check_failures: 0,
-        predict_micros: 0.0,
-        collision_list: Vec::new(),
+        timings: RunTimings::default(),
     }
 }
 
@@ -130,21 +122,17 @@ struct Tally {
 impl Tally {
     /// Adds one executed round and its judgement.
     fn add(&mut self, d: &Decision, motion: &TimedPath, verdict: &crate::judge::RoundJudgement) {
-        let r = &mut self.report;
+        let r = &mut self.report.result;
         r.waits += usize::from(motion.is_still() && !r.reached);
         r.unsafe_rounds += usize::from(d.unsafe_round);
         r.swept_fallbacks += d.swept_fallbacks;
         r.implausible_predictions += d.implausible_predictions;
         r.self_check_failures += usize::from(d.self_check_failed);
         r.length += motion.length();
-        r.plan_micros += d.plan_micros;
-        r.predict_micros += d.predict_micros;
         if verdict.min_clearance.is_finite() {
             let m = r.min_clearance.unwrap_or(f64::INFINITY);
             r.min_clearance = Some(m.min(verdict.min_clearance));
         }
-        self.plan_times.push(d.plan_micros);
-        self.round_times.push(d.round_micros);
         for c in &verdict.collisions {
             r.collisions += 1;
             if c.moving {
@@ -154,20 +142,29 @@ impl Tally {
             }
         }
         r.collision_list.extend(verdict.collisions.iter().copied());
+        let time = &mut self.report.timings;
+        time.plan_micros += d.plan_micros;
+        time.predict_micros += d.predict_micros;
+        self.plan_times.push(d.plan_micros);
+        self.round_times.push(d.round_micros);
     }
 
-    /// The report, once the run has ended at time `t`.
+    /// The report, once the run has ended at time `t`. Per-round compute figures are absent
+    /// for a planner that does not plan round by round ([`ppide_trace::RunSetup::plays_rounds`]).
     fn finish(mut self, problem: &DynamicProblem, t: f64) -> RunReport {
-        let r = &mut self.report;
+        let r = &mut self.report.result;
         r.travel_time = t;
         r.ratio = r
             .reached
             .then(|| ppide_geometry::ratio(r.length, problem.start, problem.goal));
-        self.plan_times.sort_by(f64::total_cmp);
-        self.round_times.sort_by(f64::total_cmp);
-        r.plan_micros_median = median(&self.plan_times);
-        r.round_micros_median = median(&self.round_times);
-        r.round_micros_max = self.round_times.last().copied();
+        if self.report.setup.plays_rounds() {
+            self.plan_times.sort_by(f64::total_cmp);
+            self.round_times.sort_by(f64::total_cmp);
+            let time = &mut self.report.timings;
+            time.plan_micros_median = median(&self.plan_times);
+            time.round_micros_median = median(&self.round_times);
+            time.round_micros_max = self.round_times.last().copied();
+        }
         self.report
     }
 }
@@ -244,14 +241,14 @@ pub fn run_with(
     };
     let mut rounds = Vec::new();
     let mut clock = RoundClock::new(problem);
-    clock.reached = tally.report.reached;
+    clock.reached = tally.report.result.reached;
     while clock.running() {
         let (index, t, pos) = (clock.index, clock.t, clock.pos);
-        tally.report.rounds += 1;
+        tally.report.result.rounds += 1;
         let d = controller.decide(problem, t, pos);
         if let Err(v) = check_contract(&d.motion, index, t, pos, problem) {
-            tally.report.outcome = RunOutcome::ContractViolation;
-            tally.report.violation = Some(v);
+            tally.report.result.outcome = RunOutcome::ContractViolation;
+            tally.report.result.violation = Some(v);
             if trace {
                 let still = TimedPath::wait(pos, t, t);
                 rounds.push(trace_round(problem, &d, &still, t, pos, Vec::new()));
@@ -261,15 +258,15 @@ pub fn run_with(
         let motion = &d.motion;
         let verdict = judge(&problem.obstacles, motion, problem.radius);
         let arrival = clock.advance(motion);
-        tally.report.reached = clock.reached;
+        tally.report.result.reached = clock.reached;
         tally.add(&d, motion, &verdict);
         if trace {
             rounds.push(trace_round(problem, &d, motion, t, pos, verdict.collisions));
         }
         if arrival.is_some() {
-            tally.report.outcome = RunOutcome::Reached;
+            tally.report.result.outcome = RunOutcome::Reached;
         } else if d.hopeless {
-            tally.report.outcome = RunOutcome::NoPath;
+            tally.report.result.outcome = RunOutcome::NoPath;
             break;
         }
     }
@@ -384,7 +381,7 @@ fn whole_trace(
         workspace: [arr(problem.workspace.min()), arr(problem.workspace.max())],
         start: arr(problem.start),
         goal: arr(problem.goal),
-        radius: problem.radius,
+        setup: report.setup.clone(),
         segments: problem
             .obstacles
             .iter()
@@ -392,9 +389,6 @@ fn whole_trace(
             .collect(),
         shapes: problem.obstacles.iter().map(|o| verts(o.base())).collect(),
         origins: problem.obstacles.iter().map(|o| arr(o.origin())).collect(),
-        safety: report.safety,
-        planner: report.planner.clone(),
-        predictor: report.predictor.clone(),
         round: problem.round,
         rounds,
         end: arr(end),

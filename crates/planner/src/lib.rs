@@ -29,7 +29,8 @@
 //! let problem = scenario.validate_dynamic().unwrap();
 //! let config = SimConfig::ppide(Forecast::Oracle);
 //! let (report, _) = run(&problem, &config, false);
-//! assert!(report.reached && report.collisions == 0 && report.min_clearance.unwrap() > 0.0);
+//! let r = &report.result;
+//! assert!(r.reached && r.collisions == 0 && r.min_clearance.unwrap() > 0.0);
 //! ```
 //!
 //! This crate does no IO. It measures compute time (the `*_micros` fields), the only outputs
@@ -55,7 +56,9 @@ pub use forecast::{Forecast, Forecaster, MAX_SENSED, PLAUSIBLE_FACTOR, PLAUSIBLE
 pub use judge::{Collision, SUBSTEP_MOVE};
 pub use ppide::{NEED_FLOOR, REPLAN_HYSTERESIS, RoundPlanner};
 pub use ppide_predict::conformal::DEFAULT_ALPHA;
-pub use ppide_trace::{RunOutcome, RunReport, Safety, Trace, TraceRound, Violation};
+pub use ppide_trace::{
+    RunOutcome, RunReport, RunResult, RunSetup, RunTimings, Safety, Trace, TraceRound, Violation,
+};
 pub use timed::TimedPath;
 pub use uncertainty::{ERROR_WINDOW, PredictionErrors, SET_GROWTH_ROUNDS, Uncertainty};
 
@@ -81,8 +84,10 @@ pub const DEFAULT_LOOKAHEAD: f64 = 4.0;
 pub struct SimConfig {
     /// The static planner run every round.
     pub planner: Arc<dyn Planner + Send + Sync>,
-    /// Its name in reports ("ppide" for the paper's search in the loop).
-    pub label: String,
+    /// The method's name in reports and tables ([`RunSetup::planner`]): "ppide" is PPIDE, the
+    /// loop around the paper's search. It names the loop with its search, and so differs from
+    /// the search's own [`Planner::name`] ("paper"), which names Algorithm 1 alone.
+    pub method: String,
     /// Where predictions come from.
     pub forecast: Forecast,
     /// The safety mode.
@@ -105,7 +110,8 @@ pub struct SimConfig {
 impl std::fmt::Debug for SimConfig {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("SimConfig")
-            .field("planner", &self.label)
+            .field("method", &self.method)
+            .field("planner", &self.planner.name())
             .field("forecast", &self.forecast)
             .field("safety", &self.safety)
             .field("margin", &self.margin)
@@ -124,17 +130,17 @@ impl SimConfig {
         SimConfig::with_planner(Arc::new(PaperSearch { smooth: false }), "ppide", forecast)
     }
 
-    /// Any planner in the loop, default mode and margin: grid A* (the paper's baseline,
-    /// crate ppide-astar) is `SimConfig::with_planner(Arc::new(GridAstar::default()), "astar",
-    /// forecast)`.
+    /// Any planner in the loop, reported as `method`, default mode and margin: grid A* (the
+    /// paper's baseline, crate ppide-astar) is
+    /// `SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", forecast)`.
     pub fn with_planner(
         planner: Arc<dyn Planner + Send + Sync>,
-        label: &str,
+        method: &str,
         forecast: Forecast,
     ) -> SimConfig {
         SimConfig {
             planner,
-            label: label.to_string(),
+            method: method.to_string(),
             forecast,
             safety: Safety::Receding,
             margin: DEFAULT_MARGIN,
@@ -154,21 +160,6 @@ impl SimConfig {
         }
         self
     }
-}
-
-/// What a controller reports about itself.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ControllerInfo {
-    /// The planner's name.
-    pub planner: String,
-    /// The predictor's name.
-    pub predictor: String,
-    /// The safety mode.
-    pub safety: Safety,
-    /// The margin, m.
-    pub margin: f64,
-    /// The sensing noise, m.
-    pub sensor_noise: f64,
 }
 
 /// What a round's decision records for the trace.
@@ -221,8 +212,9 @@ pub struct Decision {
 /// Decides the robot's motion round by round. The harness ([`run_with`]) senses nothing
 /// itself: it asks, executes, judges and records.
 pub trait Controller {
-    /// Names and settings for the report.
-    fn info(&self) -> ControllerInfo;
+    /// What it is, on this problem, for the report: its names and settings, with what does
+    /// not apply to it absent.
+    fn setup(&self, problem: &DynamicProblem) -> RunSetup;
     /// The motion for the round starting at `t` with the robot at `pos`.
     fn decide(&mut self, problem: &DynamicProblem, t: f64, pos: DVec2) -> Decision;
 }

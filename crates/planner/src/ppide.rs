@@ -423,13 +423,14 @@ fn never_changes(o: &MovingObstacle, t: f64, until: f64) -> bool {
 }
 
 impl Controller for RoundPlanner {
-    fn info(&self) -> crate::ControllerInfo {
-        crate::ControllerInfo {
-            planner: self.cfg.label.clone(),
-            predictor: self.cfg.forecast.name().to_string(),
-            safety: self.cfg.safety,
+    fn setup(&self, p: &DynamicProblem) -> crate::RunSetup {
+        crate::RunSetup {
+            planner: self.cfg.method.clone(),
+            predictor: Some(self.cfg.forecast.name().to_string()),
+            safety: Some(self.cfg.safety),
+            radius: p.radius,
             margin: self.cfg.margin,
-            sensor_noise: self.cfg.sensor_noise,
+            sensor_noise: Some(self.cfg.sensor_noise),
         }
     }
 

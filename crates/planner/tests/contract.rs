@@ -3,8 +3,7 @@
 
 use ppide_geometry::DVec2;
 use ppide_planner::{
-    Controller, ControllerInfo, Decision, RoundRecord, RunOutcome, Safety, TimedPath, Violation,
-    run_with,
+    Controller, Decision, RoundRecord, RunOutcome, RunSetup, Safety, TimedPath, Violation, run_with,
 };
 use ppide_scene::{DynamicProblem, Scenario};
 
@@ -25,13 +24,14 @@ struct Scripted<F: FnMut(f64, DVec2) -> TimedPath> {
 }
 
 impl<F: FnMut(f64, DVec2) -> TimedPath> Controller for Scripted<F> {
-    fn info(&self) -> ControllerInfo {
-        ControllerInfo {
+    fn setup(&self, p: &DynamicProblem) -> RunSetup {
+        RunSetup {
             planner: "scripted".into(),
-            predictor: "oracle".into(),
-            safety: Safety::Timed,
+            predictor: Some("oracle".into()),
+            safety: Some(Safety::Timed),
+            radius: p.radius,
             margin: 0.0,
-            sensor_noise: 0.0,
+            sensor_noise: None,
         }
     }
 
@@ -70,15 +70,18 @@ fn a_teleport_in_zero_time_fails_the_run() {
     let r = run_scripted(|t, pos| {
         TimedPath::from_samples(vec![(t, pos), (t, v(95., 50.)), (t + 1.0, v(95., 50.))])
     });
-    assert_eq!(r.outcome, RunOutcome::ContractViolation);
+    assert_eq!(r.result.outcome, RunOutcome::ContractViolation);
     assert_eq!(
-        r.violation,
+        r.result.violation,
         Some(Violation::Teleport {
             round: 0,
             sample: 1
         })
     );
-    assert!(!r.reached && r.length == 0.0 && r.ratio.is_none(), "{r:?}");
+    assert!(
+        !r.result.reached && r.result.length == 0.0 && r.result.ratio.is_none(),
+        "{r:?}"
+    );
 }
 
 #[test]
@@ -88,8 +91,8 @@ fn a_move_faster_than_v0_fails_the_run_in_the_round_it_happens() {
         let speed = if t < 2.0 { 3.0 } else { 4.0 };
         TimedPath::from_samples(vec![(t, pos), (t + 1.0, pos + v(speed, 0.))])
     });
-    assert_eq!(r.outcome, RunOutcome::ContractViolation);
-    match r.violation {
+    assert_eq!(r.result.outcome, RunOutcome::ContractViolation);
+    match r.result.violation {
         Some(Violation::TooFast {
             round: 2,
             sample: 1,
@@ -98,9 +101,9 @@ fn a_move_faster_than_v0_fails_the_run_in_the_round_it_happens() {
         }) => assert!((speed - 4.0).abs() < 1e-9),
         other => panic!("{other:?}"),
     }
-    assert_eq!(r.rounds, 3);
+    assert_eq!(r.result.rounds, 3);
     assert!(
-        (r.length - 6.0).abs() < 1e-9,
+        (r.result.length - 6.0).abs() < 1e-9,
         "only the honest rounds ran: {r:?}"
     );
 }
@@ -109,25 +112,28 @@ fn a_move_faster_than_v0_fails_the_run_in_the_round_it_happens() {
 fn a_motion_starting_elsewhere_or_running_backwards_or_too_long_fails() {
     let elsewhere = run_scripted(|t, pos| TimedPath::wait(pos + v(0.5, 0.), t, t + 1.0));
     assert_eq!(
-        elsewhere.violation,
+        elsewhere.result.violation,
         Some(Violation::StartsElsewhere { round: 0 })
     );
     let backwards = run_scripted(|t, pos| {
         TimedPath::from_samples(vec![(t, pos), (t + 0.5, pos), (t + 0.25, pos)])
     });
     assert_eq!(
-        backwards.violation,
+        backwards.result.violation,
         Some(Violation::TimeRunsBackwards {
             round: 0,
             sample: 2
         })
     );
     let long = run_scripted(|t, pos| TimedPath::wait(pos, t, t + 1.5));
-    assert_eq!(long.violation, Some(Violation::EndsAfterRound { round: 0 }));
+    assert_eq!(
+        long.result.violation,
+        Some(Violation::EndsAfterRound { round: 0 })
+    );
     let outside =
         run_scripted(|t, pos| TimedPath::from_samples(vec![(t, pos), (t + 1.0, v(-1.0, 50.))]));
     assert_eq!(
-        outside.violation,
+        outside.result.violation,
         Some(Violation::LeavesWorkspace {
             round: 0,
             sample: 1
@@ -136,7 +142,7 @@ fn a_motion_starting_elsewhere_or_running_backwards_or_too_long_fails() {
     let nan =
         run_scripted(|t, pos| TimedPath::from_samples(vec![(t, pos), (t + 1.0, v(f64::NAN, 50.))]));
     assert_eq!(
-        nan.violation,
+        nan.result.violation,
         Some(Violation::NotFinite {
             round: 0,
             sample: 1
@@ -148,7 +154,7 @@ fn a_motion_starting_elsewhere_or_running_backwards_or_too_long_fails() {
 fn an_honest_controller_at_exactly_v0_arrives() {
     // Straight at v0, cut at the round's end: the harness accepts what interpolation rounds.
     let r = run_scripted(|t, pos| TimedPath::along(&[pos, v(95., 50.)], 3.0, t, t + 1.0));
-    assert_eq!(r.outcome, RunOutcome::Reached);
-    assert_eq!(r.violation, None);
-    assert!((r.travel_time - 30.0).abs() < 1e-9, "{r:?}");
+    assert_eq!(r.result.outcome, RunOutcome::Reached);
+    assert_eq!(r.result.violation, None);
+    assert!((r.result.travel_time - 30.0).abs() < 1e-9, "{r:?}");
 }

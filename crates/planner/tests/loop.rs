@@ -58,16 +58,16 @@ fn with_static_obstacles_ppide_travels_the_static_search_path() {
     for safety in [Safety::Snapshot, Safety::Swept] {
         for forecast in [Forecast::Oracle, AR] {
             let (r, _) = run(&p, &cfg(Which::Ppide, forecast, safety), false);
-            assert!(r.reached && r.collisions == 0, "{r:?}");
+            assert!(r.result.reached && r.result.collisions == 0, "{r:?}");
             assert!(
-                (r.length - static_len).abs() < 1e-6,
+                (r.result.length - static_len).abs() < 1e-6,
                 "{} vs {static_len}",
-                r.length
+                r.result.length
             );
-            assert!(r.ratio.unwrap() + 1e-9 >= r.optimum_ratio.unwrap());
+            assert!(r.result.ratio.unwrap() + 1e-9 >= r.result.optimum_ratio.unwrap());
             // Travel time is length / speed: the robot never waits with static obstacles.
-            assert!((r.travel_time - static_len / p.speed).abs() < 1e-6);
-            assert_eq!(r.waits, 0);
+            assert!((r.result.travel_time - static_len / p.speed).abs() < 1e-6);
+            assert_eq!(r.result.waits, 0);
         }
     }
 }
@@ -82,10 +82,13 @@ fn a_robot_blocked_for_a_while_waits_then_reaches_the_goal() {
     );
     for planner in [Which::Ppide, Which::Astar] {
         let (r, _) = run(&p, &cfg(planner, Forecast::Oracle, Safety::Swept), false);
-        assert!(r.reached, "{r:?}");
-        assert!(r.waits >= 1, "the door seals the corridor at first: {r:?}");
-        assert_eq!(r.collisions, 0, "{r:?}");
-        assert!(r.travel_time > 90.0 / p.speed, "waiting costs time");
+        assert!(r.result.reached, "{r:?}");
+        assert!(
+            r.result.waits >= 1,
+            "the door seals the corridor at first: {r:?}"
+        );
+        assert_eq!(r.result.collisions, 0, "{r:?}");
+        assert!(r.result.travel_time > 90.0 / p.speed, "waiting costs time");
     }
 }
 
@@ -101,16 +104,16 @@ fn a_wall_crossing_the_robot_between_rounds_is_judged_a_collision() {
     );
     let last = Forecast::Predictor(PredictorKind::Last, Settings::default());
     let (r, _) = run(&p, &cfg(Which::Ppide, last, Safety::Snapshot), false);
-    assert!(r.collisions >= 1, "{r:?}");
-    assert!(r.collision_list[0].time > 0.0);
+    assert!(r.result.collisions >= 1, "{r:?}");
+    assert!(r.result.collision_list[0].time > 0.0);
 }
 
 fn without_times(mut r: RunReport) -> RunReport {
-    r.plan_micros = 0.0;
-    r.plan_micros_median = None;
-    r.round_micros_median = None;
-    r.round_micros_max = None;
-    r.predict_micros = 0.0;
+    r.timings.plan_micros = 0.0;
+    r.timings.plan_micros_median = None;
+    r.timings.round_micros_median = None;
+    r.timings.round_micros_max = None;
+    r.timings.predict_micros = 0.0;
     r
 }
 
@@ -145,8 +148,8 @@ fn replanning_does_not_livelock_between_two_routes() {
         &cfg(Which::Ppide, Forecast::Oracle, Safety::Swept),
         false,
     );
-    assert!(r.reached, "{r:?}");
-    assert!(r.travel_time < 60.0, "{}", r.travel_time);
+    assert!(r.result.reached, "{r:?}");
+    assert!(r.result.travel_time < 60.0, "{}", r.result.travel_time);
 }
 
 #[test]

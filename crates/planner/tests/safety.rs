@@ -37,9 +37,9 @@ fn both(forecast: Forecast) -> [SimConfig; 2] {
 }
 
 fn safe_and_arrived(r: &RunReport) {
-    assert!(r.reached, "{r:?}");
-    assert_eq!(r.collisions, 0, "{r:?}");
-    assert!(r.min_clearance.is_none_or(|c| c >= 0.0), "{r:?}");
+    assert!(r.result.reached, "{r:?}");
+    assert_eq!(r.result.collisions, 0, "{r:?}");
+    assert!(r.result.min_clearance.is_none_or(|c| c >= 0.0), "{r:?}");
 }
 
 #[test]
@@ -63,7 +63,7 @@ fn an_obstacle_heading_for_the_spot_where_the_robot_waits() {
         false,
     );
     assert!(
-        paper.collisions_waiting > 0,
+        paper.result.collisions_waiting > 0,
         "the case is a real one: {paper:?}"
     );
     for c in both(Forecast::Oracle).into_iter().chain(both(AR)) {
@@ -86,7 +86,10 @@ fn a_wall_sweeping_across_the_path_at_2_5_m_s() {
         &SimConfig::ppide(Forecast::Oracle).safety(Safety::Snapshot),
         false,
     );
-    assert!(paper.collisions > 0, "the case is a real one: {paper:?}");
+    assert!(
+        paper.result.collisions > 0,
+        "the case is a real one: {paper:?}"
+    );
     for c in both(Forecast::Oracle).into_iter().chain(both(AR)) {
         let (r, _) = run(&p, &c, false);
         safe_and_arrived(&r);
@@ -145,9 +148,9 @@ fn a_disc_robot_refuses_a_gap_narrower_than_its_diameter() {
     let disc = scene(&json(0.5));
     for c in both(Forecast::Oracle) {
         let (r, trace) = run(&disc, &c, true);
-        assert!(!r.reached, "{r:?}");
-        assert_eq!(r.collisions, 0, "{r:?}");
-        assert!(r.min_clearance.is_some_and(|c| c >= 0.0), "{r:?}");
+        assert!(!r.result.reached, "{r:?}");
+        assert_eq!(r.result.collisions, 0, "{r:?}");
+        assert!(r.result.min_clearance.is_some_and(|c| c >= 0.0), "{r:?}");
         let crossed = trace
             .unwrap()
             .rounds
@@ -168,9 +171,12 @@ fn a_wall_faster_than_the_robot_corners_it_and_the_report_says_so() {
                            "motion": {"type": "linear", "velocity": [0, -4]}}]}"#,
     );
     let (r, _) = run(&p, &SimConfig::ppide(Forecast::Oracle), false);
-    assert!(r.collisions >= 1, "{r:?}");
-    assert!(r.unsafe_rounds >= 1, "{r:?}");
-    assert!(r.reached, "after it has passed, the goal is reached: {r:?}");
+    assert!(r.result.collisions >= 1, "{r:?}");
+    assert!(r.result.unsafe_rounds >= 1, "{r:?}");
+    assert!(
+        r.result.reached,
+        "after it has passed, the goal is reached: {r:?}"
+    );
 }
 
 #[test]
@@ -180,11 +186,17 @@ fn sensing_noise_is_seeded_and_absorbed() {
     c.sensor_noise = 0.05;
     let (a, _) = run(&p, &c, false);
     let (b, _) = run(&p, &c, false);
-    assert_eq!(a.travel_time, b.travel_time, "same seed, same run");
+    assert_eq!(
+        a.result.travel_time, b.result.travel_time,
+        "same seed, same run"
+    );
     safe_and_arrived(&a);
     c.noise_seed = 2;
     let (d, _) = run(&p, &c, false);
-    assert_ne!(a.length, d.length, "another seed, another run");
+    assert_ne!(
+        a.result.length, d.result.length,
+        "another seed, another run"
+    );
 }
 
 proptest! {
@@ -206,10 +218,10 @@ proptest! {
         p.radius = if disc { 0.5 } else { 0.0 };
         let c = if astar { grid_astar(Forecast::Oracle) } else { SimConfig::ppide(Forecast::Oracle) };
         let (r, _) = run(&p, &c, false);
-        prop_assert!(r.reached, "seed {seed}: {r:?}");
-        prop_assert_eq!(r.collisions, 0, "seed {}: {:?}", seed, r);
+        prop_assert!(r.result.reached, "seed {seed}: {r:?}");
+        prop_assert_eq!(r.result.collisions, 0, "seed {}: {:?}", seed, r);
         let straight = p.start.distance(p.goal) / p.speed;
-        prop_assert!(r.travel_time >= straight * (1.0 - 1e-12), "seed {seed}: {r:?}");
+        prop_assert!(r.result.travel_time >= straight * (1.0 - 1e-12), "seed {seed}: {r:?}");
     }
 }
 
@@ -228,7 +240,7 @@ fn an_obstacle_blocks_only_while_present() {
     for forecast in [Forecast::Oracle, AR] {
         let (later, trace) = run(&scene(&json("[20, 30]")), &SimConfig::ppide(forecast), true);
         safe_and_arrived(&later);
-        assert!((later.length - 90.0).abs() < 1e-6, "{later:?}");
+        assert!((later.result.length - 90.0).abs() < 1e-6, "{later:?}");
         assert_eq!(trace.unwrap().rounds[0].absent, vec![0]);
         let (always, _) = run(
             &scene(&json("[0, 100]")),
@@ -236,7 +248,7 @@ fn an_obstacle_blocks_only_while_present() {
             false,
         );
         safe_and_arrived(&always);
-        assert!(always.length > 90.5, "{always:?}");
+        assert!(always.result.length > 90.5, "{always:?}");
     }
 }
 
@@ -257,7 +269,7 @@ fn a_way_closed_only_until_t_9_is_taken_once_it_opens() {
     for c in both(Forecast::Oracle).into_iter().chain(both(AR)) {
         let (r, _) = run(&p, &c, false);
         safe_and_arrived(&r);
-        assert!(r.travel_time <= straight + 2.0 * p.round, "{r:?}");
+        assert!(r.result.travel_time <= straight + 2.0 * p.round, "{r:?}");
     }
 }
 
@@ -270,7 +282,7 @@ fn a_static_wall_with_no_gap_is_hopeless_at_once() {
     );
     for c in both(Forecast::Oracle) {
         let (r, _) = run(&p, &c, false);
-        assert!(!r.reached && r.rounds == 1, "{r:?}");
+        assert!(!r.result.reached && r.result.rounds == 1, "{r:?}");
     }
 }
 
@@ -290,6 +302,6 @@ fn seed_940433_with_a_disc_robot_arrives() {
     for c in both(Forecast::Oracle) {
         let (r, _) = run(&p, &c, false);
         safe_and_arrived(&r);
-        assert!(r.rounds <= 50, "{r:?}");
+        assert!(r.result.rounds <= 50, "{r:?}");
     }
 }

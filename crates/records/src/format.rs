@@ -163,7 +163,7 @@ impl Record {
             serde_json::from_value(Value::Object(report)).map_err(|e| format!("record: {e}"))?;
         Ok(Record {
             key: k,
-            planner: report.planner.clone(),
+            planner: report.setup.planner.clone(),
             fields,
             report,
         })

@@ -47,4 +47,4 @@ pub use format::{
 pub use merge::{RecordError, Records, merge, merge_all};
 pub use setup::BenchSetup;
 pub use shard::{BadShard, MAX_SHARDS, Shard};
-pub use summary::{TABLE3_HEADER, of_the_loop, pct, table3_row};
+pub use summary::{TABLE3_HEADER, or_na, pct, table3_row};

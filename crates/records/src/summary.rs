@@ -54,15 +54,10 @@ pub fn pct(x: f64) -> String {
     format!("{:.1}%", 100.0 * x)
 }
 
-/// A column that belongs to the round-by-round loop (its predictor, safety mode, unsafe rounds,
-/// per-round compute): `n/a` on the space-time reference's row, which plans once with the true
-/// future.
-pub fn of_the_loop(s: &Summary, x: &impl std::fmt::Display) -> String {
-    if s.planner == ppide_spacetime::REFERENCE_PLANNER {
-        "n/a".to_string()
-    } else {
-        x.to_string()
-    }
+/// A figure that may not apply to a planner (the space-time reference has no predictor, no
+/// safety mode, no sensing and no rounds of its own): "n/a" when absent.
+pub fn or_na(x: Option<impl std::fmt::Display>) -> String {
+    x.map_or_else(|| "n/a".to_string(), |x| x.to_string())
 }
 
 /// The header of Table 3's outcome rows.
@@ -71,22 +66,23 @@ pub const TABLE3_HEADER: &str = "| planner | predictor | safety | radius / m | m
 /// A summary's deterministic columns (no compute times) as a Table 3 row, with the runs
 /// measured against the space-time reference's on the same scenes (`n/a` without it).
 pub fn table3_row(s: &Summary, vs: Option<&Comparison>) -> String {
+    let o = &s.outcome;
     format!(
         "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-        s.planner,
-        of_the_loop(s, &s.predictor),
-        of_the_loop(s, &s.safety),
-        s.radius,
-        s.margin,
-        s.sensor_noise,
-        pct(s.success_rate),
-        pct(s.collision_free_rate),
-        s.collisions,
-        shown(s.min_clearance, 3),
-        of_the_loop(s, &s.unsafe_rounds),
-        shown(s.mean_ratio, 4),
-        shown(s.mean_optimum_ratio, 4),
-        shown(s.mean_travel_time, 1),
+        s.setup.planner,
+        or_na(s.setup.predictor.as_deref()),
+        or_na(s.setup.safety),
+        s.setup.radius,
+        s.setup.margin,
+        or_na(s.setup.sensor_noise),
+        pct(o.success_rate),
+        pct(o.collision_free_rate),
+        o.collisions,
+        shown(o.min_clearance, 3),
+        or_na(s.setup.plays_rounds().then_some(o.unsafe_rounds)),
+        shown(o.mean_ratio, 4),
+        shown(o.mean_optimum_ratio, 4),
+        shown(o.mean_travel_time, 1),
         shown(vs.and_then(|c| c.mean_time_ratio), 4),
         vs.map_or("n/a".to_string(), |c| c.collisions_avoidable.to_string())
     )

@@ -158,9 +158,18 @@ fn a_truncated_or_foreign_line_is_refused() {
     assert_eq!(e, "s2.jsonl:2: seed 9 is not in shard 2/3 (seeds 3..4)");
     let bad_field = run("ppide", 3, 0).replace("\"waits\"", "\"waited\"");
     foreign[1] = &bad_field;
+    let e = refusal(&[(name.clone(), foreign.join("\n"))]);
+    // The report's layers are read first, so the field it lacks is named before the one it
+    // does not know.
+    assert!(
+        e.starts_with("s2.jsonl:2: record: missing field `waits`"),
+        "{e}"
+    );
+    let extra_field = run("ppide", 3, 0).replace("\"waits\"", "\"speedup\":1,\"waits\"");
+    foreign[1] = &extra_field;
     let e = refusal(&[(name, foreign.join("\n"))]);
     assert!(
-        e.starts_with("s2.jsonl:2: record: unknown field `waited`"),
+        e.starts_with("s2.jsonl:2: record: unknown field `speedup`"),
         "{e}"
     );
 }

@@ -119,15 +119,15 @@ pub fn compare_with(runs: &[BatchRun], yardstick: impl Fn(u64) -> Option<Yardsti
         };
         c.runs += 1;
         if !y.avoidable {
-            c.collisions_other += r.report.collisions;
+            c.collisions_other += r.report.result.collisions;
             continue;
         }
         c.avoidable += 1;
-        c.collisions_avoidable += r.report.collisions;
-        c.colliding_avoidable_runs += usize::from(r.report.collisions > 0);
-        if let (true, Some(t)) = (r.report.reached, y.reference_time) {
+        c.collisions_avoidable += r.report.result.collisions;
+        c.colliding_avoidable_runs += usize::from(r.report.result.collisions > 0);
+        if let (true, Some(t)) = (r.report.result.reached, y.reference_time) {
             if t > 0.0 {
-                ratios.push(r.report.travel_time / t);
+                ratios.push(r.report.result.travel_time / t);
             }
         }
     }

@@ -5,8 +5,7 @@
 use crate::{NoTrajectory, ReferencePlan, ReferenceSettings, plan};
 use ppide_geometry::DVec2;
 use ppide_planner::{
-    Controller, ControllerInfo, Decision, RoundRecord, RunReport, Safety, TimedPath, Trace,
-    run_with,
+    Controller, Decision, RoundRecord, RunReport, RunSetup, TimedPath, Trace, run_with,
 };
 use ppide_scene::DynamicProblem;
 use serde::Serialize;
@@ -46,14 +45,16 @@ impl Reference {
 }
 
 impl Controller for Reference {
-    fn info(&self) -> ControllerInfo {
-        ControllerInfo {
+    fn setup(&self, problem: &DynamicProblem) -> RunSetup {
+        RunSetup {
             planner: crate::REFERENCE_PLANNER.into(),
-            predictor: "oracle".into(),
-            // Its motion is checked at every instant against the obstacles' (true) trajectories.
-            safety: Safety::Timed,
+            // It knows the future, senses nothing and plans once: no predictor, no safety mode
+            // (its motion is checked at every instant against the true trajectories), no noise.
+            predictor: None,
+            safety: None,
+            radius: problem.radius,
             margin: self.margin,
-            sensor_noise: 0.0,
+            sensor_noise: None,
         }
     }
 
@@ -109,8 +110,8 @@ pub struct ReferenceRun {
     /// The planned arrival time, s, when there is a collision-free trajectory (then equal to
     /// the report's `travel_time`).
     pub reference_time: Option<f64>,
-    /// Why there is none, when there is none.
-    pub failure: Option<String>,
+    /// Why there is none, when there is none (in JSON, the reason in words).
+    pub failure: Option<NoTrajectory>,
     /// The planning compute time, µs (also the report's `plan_micros`).
     pub plan_micros: f64,
     /// What the search did, when it ran.
@@ -143,7 +144,7 @@ pub fn reference_run_with(
     let run = ReferenceRun {
         report,
         reference_time: outcome.ok().map(|p| p.arrival),
-        failure: outcome.err().map(|e| e.to_string()),
+        failure: outcome.err().cloned(),
         plan_micros: controller.plan_micros(),
         stats: outcome.ok().map(|p| p.stats),
     };

@@ -43,9 +43,9 @@
 //! // Never faster than the straight line at v0, never slower than the lattice's optimum.
 //! assert!(36.0 / 3.0 <= found.arrival && found.arrival <= found.lattice_arrival);
 //! let run = reference_run(&problem, 0.0);
-//! assert!(run.report.reached && run.report.collisions == 0);
+//! assert!(run.report.result.reached && run.report.result.collisions == 0);
 //! assert_eq!(run.reference_time, Some(found.arrival));
-//! assert_eq!(run.report.travel_time, found.arrival);
+//! assert_eq!(run.report.result.travel_time, found.arrival);
 //! ```
 //!
 //! No IO. Deterministic: the same problem and settings give the same trajectory; only the
@@ -236,6 +236,13 @@ impl fmt::Display for NoTrajectory {
 }
 
 impl std::error::Error for NoTrajectory {}
+
+/// In JSON, the reason in words (a bench line's `reference_failure`).
+impl Serialize for NoTrajectory {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
 
 /// The earliest-arrival collision-free trajectory from the start to the goal, among the true
 /// obstacle motions, on the lattice.

@@ -73,11 +73,11 @@ fn never_slower_than_waiting_for_a_crossing_obstacle_then_driving_straight() {
     );
     let run = reference_run(&p, 0.0);
     assert!(
-        run.report.reached && run.report.collisions == 0,
+        run.report.result.reached && run.report.result.collisions == 0,
         "{:?}",
         run.report
     );
-    assert_eq!(run.report.travel_time, found.arrival);
+    assert_eq!(run.report.result.travel_time, found.arrival);
 }
 
 #[test]
@@ -85,18 +85,18 @@ fn the_loop_lets_a_crossing_obstacle_pass_and_arrives_within_a_round_of_the_refe
     // The receding-horizon loop with exact prediction, the paper's search or grid A* as its
     // route: it must time its way past the square as the reference does, within one round.
     let p = problem(CROSSING);
-    let best = reference_run(&p, 0.0).report.travel_time;
+    let best = reference_run(&p, 0.0).report.result.travel_time;
     for cfg in [
         SimConfig::ppide(Forecast::Oracle),
         SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", Forecast::Oracle),
     ] {
         let (r, _) = run(&p, &cfg, false);
-        assert!(r.reached && r.collisions == 0, "{r:?}");
+        assert!(r.result.reached && r.result.collisions == 0, "{r:?}");
         assert!(
-            r.travel_time <= best + p.round,
+            r.result.travel_time <= best + p.round,
             "{}: {} s, the reference {best} s",
-            cfg.label,
-            r.travel_time
+            cfg.method,
+            r.result.travel_time
         );
     }
 }
@@ -139,7 +139,7 @@ fn finds_the_trajectory_through_a_gap_that_opens_for_a_few_seconds() {
     assert!(found.arrival <= 29.0 + from_door + 0.5, "{}", found.arrival);
     let run = reference_run(&p, 0.0);
     assert!(
-        run.report.reached && run.report.collisions == 0,
+        run.report.result.reached && run.report.result.collisions == 0,
         "{:?}",
         run.report
     );
@@ -150,7 +150,7 @@ fn finds_the_trajectory_through_a_gap_that_opens_for_a_few_seconds() {
         Err(NoTrajectory::Unreachable { time_limit: 100.0 })
     );
     let run = reference_run(&shut, 0.0);
-    assert!(!run.report.reached && !run.avoidable() && run.failure.is_some());
+    assert!(!run.report.result.reached && !run.avoidable() && run.failure.is_some());
 }
 
 #[test]
@@ -204,7 +204,7 @@ fn the_start_and_goal_may_lie_closer_to_obstacles_than_the_lattice_keeps() {
         found.arrival
     );
     let run = reference_run_with(&scene(0.1), &settings, false).0;
-    assert!(run.report.reached && run.report.collisions == 0);
+    assert!(run.report.result.reached && run.report.result.collisions == 0);
     // Within radius + margin + slack at t = 0 the start is reported.
     assert_eq!(
         plan(&scene(0.01), &settings),
@@ -263,10 +263,10 @@ proptest! {
         let trace = trace.unwrap();
         match plan(&p, &settings) {
             Ok(found) => {
-                prop_assert!(run.report.reached);
-                prop_assert_eq!(run.report.collisions, 0);
-                prop_assert_eq!(run.report.travel_time, found.arrival);
-                let clearance = run.report.min_clearance;
+                prop_assert!(run.report.result.reached);
+                prop_assert_eq!(run.report.result.collisions, 0);
+                prop_assert_eq!(run.report.result.travel_time, found.arrival);
+                let clearance = run.report.result.min_clearance;
                 prop_assert!(clearance.is_none_or(|c| c >= margin), "{:?}", clearance);
                 let straight = p.start.distance(p.goal) / p.speed;
                 prop_assert!(found.arrival >= straight * (1.0 - 1e-12));
@@ -289,7 +289,7 @@ proptest! {
             Err(e) => {
                 // The judge's veto is a bug guard: it must never fire.
                 prop_assert!(!matches!(e, NoTrajectory::Rejected { .. }), "{}", e);
-                prop_assert!(!run.report.reached && run.reference_time.is_none());
+                prop_assert!(!run.report.result.reached && run.reference_time.is_none());
             }
         }
     }

@@ -1,8 +1,10 @@
 //! The records of a ppide run, as plain data: what the round loop produces and what the
 //! pictures draw, so that neither depends on the other.
 //!
-//! - [`RunReport`]: one run summarised (reached, collisions, clearance, travel time, R, compute
-//!   times), the JSON line `ppide simulate` prints.
+//! - [`RunReport`]: one run in three layers, the JSON line `ppide simulate` prints: its
+//!   [`RunSetup`] (planner, predictor, safety mode, radius, margin, noise: written once, also
+//!   what a controller says of itself and what a batch summary repeats), its [`RunResult`]
+//!   (reached, collisions, clearance, travel time, R) and its [`RunTimings`] (compute times).
 //! - [`Trace`] and [`TraceRound`]: every round (true and predicted obstacle poses, the regions
 //!   planned against, the plan, and the robot's timed motion as executed), the input of the
 //!   replay.
@@ -19,6 +21,10 @@
 //! ```
 //!
 //! Depends on serde only; no geometry, no IO.
+
+mod report;
+
+pub use report::{RunReport, RunResult, RunSetup, RunTimings};
 
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -251,82 +257,6 @@ impl fmt::Display for Violation {
     }
 }
 
-/// What one run did.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RunReport {
-    /// The round planner ("ppide", "astar", "spacetime", ...).
-    pub planner: String,
-    /// The predictor's name ("oracle" for the true future).
-    pub predictor: String,
-    /// The safety mode.
-    pub safety: Safety,
-    /// The robot's radius, m (0: the paper's point robot).
-    pub radius: f64,
-    /// Extra clearance held against predicted obstacles, m.
-    pub margin: f64,
-    /// Standard deviation of the noise on sensed positions, m.
-    pub sensor_noise: f64,
-    /// Whether the robot reached the goal within the time limit (`outcome` is `reached`).
-    pub reached: bool,
-    /// How the run ended.
-    pub outcome: RunOutcome,
-    /// The controller's broken contract, when `outcome` is `contract_violation`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub violation: Option<Violation>,
-    /// How many (round, obstacle) pairs had a collision.
-    pub collisions: usize,
-    /// Collisions while moving.
-    pub collisions_moving: usize,
-    /// Collisions while standing still.
-    pub collisions_waiting: usize,
-    /// The smallest true distance between the robot's boundary and any obstacle over the run,
-    /// m: negative when it penetrated a polygon (by about that much), and minus the radius when
-    /// its centre touched or crossed a segment; `None` when no obstacle was ever there.
-    pub min_clearance: Option<f64>,
-    /// Rounds played.
-    pub rounds: usize,
-    /// Rounds the robot stood still for the whole round.
-    pub waits: usize,
-    /// Rounds in which no candidate motion was predicted safe over the horizon (timed mode),
-    /// so the one with the longest predicted time to contact ran.
-    pub unsafe_rounds: usize,
-    /// (round, obstacle) pairs planned against a smaller region than the full swept one,
-    /// because that region held the robot or the goal.
-    pub swept_fallbacks: usize,
-    /// (round, obstacle) pairs whose prediction implied an impossible speed and was replaced
-    /// by constant velocity (timed mode).
-    pub implausible_predictions: usize,
-    /// Simulated seconds until the goal (or the time limit), waiting included.
-    pub travel_time: f64,
-    /// Metres travelled.
-    pub length: f64,
-    /// length / |pq|: the paper's R, for a run that reached the goal (`None` otherwise: the
-    /// length of a run that stopped short is not a path's).
-    pub ratio: Option<f64>,
-    /// R* of the exact optimum on the t = 0 snapshot (None if it has no path).
-    pub optimum_ratio: Option<f64>,
-    /// Planning compute time over all rounds, µs.
-    pub plan_micros: f64,
-    /// Median planning compute time per round, µs (`None` when no round was played).
-    pub plan_micros_median: Option<f64>,
-    /// Median compute time per round of planning plus choosing the motion (the safety check),
-    /// µs (`None` when no round was played).
-    pub round_micros_median: Option<f64>,
-    /// The slowest round's planning plus choosing the motion, µs (`None` when no round was
-    /// played; records made before this field existed read as `None`).
-    #[serde(default)]
-    pub round_micros_max: Option<f64>,
-    /// Rounds whose static plan failed the planner's own exact check, so that the exact
-    /// optimum was used instead (`ppide_search::Plan::self_check_failed`): a planner bug,
-    /// counted apart from its legitimate fallbacks; it should stay 0.
-    pub self_check_failures: usize,
-    /// Prediction compute time over all rounds, µs.
-    pub predict_micros: f64,
-    /// The collisions, in order.
-    pub collision_list: Vec<Collision>,
-}
-
 /// One round of a trace.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -381,20 +311,16 @@ pub struct Trace {
     pub start: [f64; 2],
     /// The goal.
     pub goal: [f64; 2],
-    /// The robot's radius, m.
-    pub radius: f64,
+    /// The run's setup (its planner, predictor, safety mode, the robot's radius, ...), the
+    /// same as its report's.
+    #[serde(flatten)]
+    pub setup: RunSetup,
     /// Which obstacles are segments (drawn as lines) rather than polygons.
     pub segments: Vec<bool>,
     /// Each obstacle's vertices at t = 0.
     pub shapes: Vec<Vec<[f64; 2]>>,
     /// Each obstacle's reference point at t = 0 (poses move it from there).
     pub origins: Vec<[f64; 2]>,
-    /// The safety mode of the run.
-    pub safety: Safety,
-    /// The planner's name.
-    pub planner: String,
-    /// The predictor's name.
-    pub predictor: String,
     /// The round length, s.
     pub round: f64,
     /// The rounds.

@@ -175,15 +175,22 @@ fn shape_el(out: &mut String, f: &Frame, seg: bool, pts: &[DVec2], style: &str) 
 }
 
 fn title_of(trace: &Trace, name: &str) -> String {
-    let robot = if trace.radius > 0.0 {
-        format!(", robot radius {} m", trace.radius)
+    let setup = &trace.setup;
+    let robot = if setup.radius > 0.0 {
+        format!(", robot radius {} m", setup.radius)
     } else {
         String::new()
     };
-    format!(
-        "{name}: {} with {} prediction, {} safety{robot}",
-        trace.planner, trace.predictor, trace.safety
-    )
+    // What does not apply to the planner (the reference has no predictor and no safety mode)
+    // is left out.
+    let predictor = setup
+        .predictor
+        .as_ref()
+        .map_or_else(String::new, |p| format!(" with {p} prediction"));
+    let safety = setup
+        .safety
+        .map_or_else(String::new, |s| format!(", {s} safety"));
+    format!("{name}: {}{predictor}{safety}{robot}", setup.planner)
 }
 
 /// The robot's executed motion up to and including round `k`, as points.
@@ -273,7 +280,7 @@ fn strip_panel(out: &mut String, trace: &Trace, k: usize, f: &Frame) {
         f.y(s.y),
         f.x(rb.x),
         f.y(rb.y),
-        (trace.radius * f.scale).max(5.0),
+        (trace.setup.radius * f.scale).max(5.0),
         f.left,
         f.top - 8.0,
         k + 1,
@@ -517,7 +524,7 @@ fn replay_svg(trace: &Trace, f: &Frame) -> String {
         f.y(s.y),
         f.x(g.x) - 6.0,
         f.y(g.y) - 6.0,
-        (trace.radius * f.scale).max(6.0)
+        (trace.setup.radius * f.scale).max(6.0)
     );
     svg
 }
@@ -526,12 +533,12 @@ fn replay_svg(trace: &Trace, f: &Frame) -> String {
 /// collisions, minimum clearance and R from `report`; without one, what the trace records
 /// (arrival, collisions, time; the clearance is the judge's and only the report has it).
 pub fn outcome_text(trace: &Trace, report: Option<&RunReport>) -> String {
-    let reached = report.map_or(trace.end == trace.goal, |r| r.reached);
+    let reached = report.map_or(trace.end == trace.goal, |r| r.result.reached);
     let collisions = report.map_or_else(
         || trace.rounds.iter().map(|r| r.collisions.len()).sum(),
-        |r| r.collisions,
+        |r| r.result.collisions,
     );
-    let time = report.map_or(trace.end_time, |r| r.travel_time);
+    let time = report.map_or(trace.end_time, |r| r.result.travel_time);
     let mut text = if reached {
         format!("Outcome: reached the goal at t = {time:.1} s")
     } else {
@@ -547,14 +554,18 @@ pub fn outcome_text(trace: &Trace, report: Option<&RunReport>) -> String {
     );
     match report {
         Some(r) => {
-            match r.min_clearance {
+            match r.result.min_clearance {
                 Some(c) => {
                     let _ = write!(text, "; minimum clearance {c:.2} m");
                 }
                 None => text.push_str("; no obstacle was ever present"),
             }
-            if let (true, Some(ratio)) = (reached, r.ratio) {
-                let _ = write!(text, "; R = {ratio:.4} ({:.1} m travelled)", r.length);
+            if let (true, Some(ratio)) = (reached, r.result.ratio) {
+                let _ = write!(
+                    text,
+                    "; R = {ratio:.4} ({:.1} m travelled)",
+                    r.result.length
+                );
             }
         }
         None => text.push_str(
@@ -577,7 +588,7 @@ pub fn replay_html(
     check_trace(trace, None)?;
     let (min, max) = (v2(trace.workspace[0]), v2(trace.workspace[1]));
     let f = Frame::new(min, max, 720.0, 60.0, 20.0);
-    let swept_key = if trace.safety == Safety::Receding {
+    let swept_key = if trace.setup.safety == Some(Safety::Receding) {
         r#"<span style="color:#E69F00">▨ regions the route is planned against (each obstacle where it is predicted at the lookahead's end, grown)</span>"#
     } else if trace.rounds.iter().any(|r| r.regions.is_some()) {
         r#"<span style="color:#E69F00">▨ regions planned against (swept, grown by radius and margin)</span>"#
@@ -592,8 +603,8 @@ pub fn replay_html(
     } else {
         swept_key.to_string()
     };
-    let robot_key = if trace.radius > 0.0 {
-        format!("● robot (a disc of radius {} m)", trace.radius)
+    let robot_key = if trace.setup.radius > 0.0 {
+        format!("● robot (a disc of radius {} m)", trace.setup.radius)
     } else {
         "● robot (a point)".to_string()
     };

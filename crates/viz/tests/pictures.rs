@@ -1,7 +1,7 @@
 //! The pictures parse as XML, hold what they should, and stay small.
 
 use ppide_geometry::{DVec2, Obstacle, Polygon, Segment, Workspace, World};
-use ppide_planner::{Forecast, Safety, SimConfig, Trace, TraceRound, run};
+use ppide_planner::{Forecast, RunSetup, Safety, SimConfig, Trace, TraceRound, run};
 use ppide_scene::Scenario;
 use ppide_search::{PaperSearch, Planner, Visgraph};
 use ppide_viz::{
@@ -151,17 +151,21 @@ fn the_replay_names_robot_start_and_goal_and_holds_the_outcome() {
     assert!(html.contains(&serde_json::to_string(&outcome).unwrap()));
     assert!(html.contains("id=\"outcome\""));
     assert!(html.contains("1× = real time"));
-    assert!(report.reached, "the default run arrives");
+    assert!(report.result.reached, "the default run arrives");
     assert_eq!(
         outcome,
         format!(
             "Outcome: reached the goal at t = {:.1} s; {} collision{}; minimum clearance {:.2} m; R = {:.4} ({:.1} m travelled).",
-            report.travel_time,
-            report.collisions,
-            if report.collisions == 1 { "" } else { "s" },
-            report.min_clearance.unwrap(),
-            report.ratio.unwrap(),
-            report.length
+            report.result.travel_time,
+            report.result.collisions,
+            if report.result.collisions == 1 {
+                ""
+            } else {
+                "s"
+            },
+            report.result.min_clearance.unwrap(),
+            report.result.ratio.unwrap(),
+            report.result.length
         )
     );
     // From the trace alone: the same arrival, time and collisions; the clearance is not there.
@@ -169,7 +173,7 @@ fn the_replay_names_robot_start_and_goal_and_holds_the_outcome() {
     assert!(
         bare.starts_with(&format!(
             "Outcome: reached the goal at t = {:.1} s; {} collision",
-            report.travel_time, report.collisions
+            report.result.travel_time, report.result.collisions
         )),
         "{bare}"
     );
@@ -334,13 +338,17 @@ fn a_long_replay_stays_small() {
         workspace: [[0.0, 0.0], [100.0, 100.0]],
         start: [5.0, 50.0],
         goal: [95.0, 50.0],
-        radius: 0.5,
+        setup: RunSetup {
+            planner: "ppide".into(),
+            predictor: Some("ar".into()),
+            safety: Some(Safety::Swept),
+            radius: 0.5,
+            margin: 0.0,
+            sensor_noise: Some(0.0),
+        },
         segments: vec![false; n],
         shapes: vec![shape; n],
         origins: vec![[50.0, 50.0]; n],
-        safety: Safety::Swept,
-        planner: "ppide".into(),
-        predictor: "ar".into(),
         round: 1.0,
         rounds,
         end: [95.0, 50.0],
