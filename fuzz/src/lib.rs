@@ -232,7 +232,7 @@ fn configs(len: usize, problem: &DynamicProblem) -> [SimConfig; 2] {
 fn simulate(scenario: &Scenario, problem: DynamicProblem, len: usize) {
     for config in configs(len, &problem) {
         let (report, trace) = ppide_planner::run(&problem, &config, true);
-        let name = config.label.as_str();
+        let name = config.method.as_str();
         check_report(&report, name);
         let trace = trace.expect("run(.., true) returns a trace");
         assert!(trace.rounds.len() == report.result.rounds, "{name}: trace rounds");

@@ -5,6 +5,7 @@
 //! outcome and its legend must name the robot, the start and the goal. A screenshot of the
 //! end goes to target/browser-test/.
 
+use crate::{TaskError, at};
 use ppide_planner::Trace;
 use ppide_planner::{Forecast, SimConfig, run as simulate};
 use ppide_predict::{PredictorKind, Settings};
@@ -74,7 +75,7 @@ fn robot_at(trace: &Trace, t: f64) -> Option<[f64; 2]> {
 }
 
 /// The page's DOM after `budget_ms` of virtual time.
-fn dump(user_dir: &Path, url: &str, budget_ms: u64) -> Result<String, String> {
+fn dump(user_dir: &Path, url: &str, budget_ms: u64) -> Result<String, TaskError> {
     let _ = std::fs::remove_dir_all(user_dir);
     let out = Command::new(chromium())
         .args(headless(user_dir))
@@ -92,14 +93,15 @@ fn dump(user_dir: &Path, url: &str, budget_ms: u64) -> Result<String, String> {
         return Err(format!(
             "no data-frame on the page's body; chromium said: {}",
             String::from_utf8_lossy(&out.stderr)
-        ));
+        )
+        .into());
     }
     Ok(dom)
 }
 
 /// Early in the run: the clock has advanced in real time and the robot is drawn on its
 /// executed motion at that instant (between samples, not jumping a round at a time).
-fn check_early(dom: &str, trace: &Trace) -> Result<String, String> {
+fn check_early(dom: &str, trace: &Trace) -> Result<String, TaskError> {
     let time: f64 = attr(dom, "data-time")
         .and_then(|t| t.parse().ok())
         .ok_or("no data-time on the page's body")?;
@@ -107,7 +109,7 @@ fn check_early(dom: &str, trace: &Trace) -> Result<String, String> {
     if !(0.5 * expected_secs..=1.5 * expected_secs).contains(&time) {
         return Err(format!(
             "after {EARLY_MS} ms at 1x the page's clock says {time} s, not about {expected_secs} s (real time)"
-        ));
+        ).into());
     }
     let robot = attr(dom, "data-robot").ok_or("no data-robot on the page's body")?;
     let drawn: Vec<f64> = robot.split(',').filter_map(|v| v.parse().ok()).collect();
@@ -119,13 +121,13 @@ fn check_early(dom: &str, trace: &Trace) -> Result<String, String> {
         return Err(format!(
             "at t = {time} s the robot is drawn at {robot}, its executed motion is at ({:.2}, {:.2})",
             want[0], want[1]
-        ));
+        ).into());
     }
     Ok(format!("at t = {time} s the robot is drawn at {robot}"))
 }
 
 /// At the end: the last round, the outcome shown, the legend complete.
-fn check_end(dom: &str, trace: &Trace, outcome: &str) -> Result<(), String> {
+fn check_end(dom: &str, trace: &Trace, outcome: &str) -> Result<(), TaskError> {
     let frame: usize = attr(dom, "data-frame")
         .and_then(|f| f.parse().ok())
         .ok_or("no data-frame")?;
@@ -134,13 +136,12 @@ fn check_end(dom: &str, trace: &Trace, outcome: &str) -> Result<(), String> {
             "the replay ended at round {} of {}",
             frame + 1,
             trace.rounds.len()
-        ));
+        )
+        .into());
     }
     let shown = element_text(dom, "outcome").unwrap_or_default();
     if shown != outcome {
-        return Err(format!(
-            "the page shows the outcome {shown:?}, expected {outcome:?}"
-        ));
+        return Err(format!("the page shows the outcome {shown:?}, expected {outcome:?}").into());
     }
     let key = &dom[dom.find("class=\"key\"").ok_or("no legend (class key)")?..];
     let key = &key[..key.find("</div>").unwrap_or(key.len())];
@@ -153,16 +154,16 @@ fn check_end(dom: &str, trace: &Trace, outcome: &str) -> Result<(), String> {
         "path planned",
     ] {
         if !key.contains(needle) {
-            return Err(format!("the legend does not name the {needle}: {key}"));
+            return Err(format!("the legend does not name the {needle}: {key}").into());
         }
     }
     Ok(())
 }
 
 /// Runs the test; `Ok` with a summary, or `Err` saying what failed.
-pub fn run() -> Result<String, String> {
+pub fn run() -> Result<String, TaskError> {
     let out = crate::workspace_root().join("target/browser-test");
-    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    std::fs::create_dir_all(&out).map_err(at(out.display()))?;
     let scenario = Scenario::from_json(include_str!("../../crates/cli/src/default_dynamic.json"))
         .and_then(|s| s.validate_dynamic())
         .map_err(|e| e.to_string())?;
@@ -199,7 +200,8 @@ pub fn run() -> Result<String, String> {
             "screenshot {} missing or empty ({size} bytes): {}",
             shot.display(),
             String::from_utf8_lossy(&status.stderr)
-        ));
+        )
+        .into());
     }
     Ok(format!(
         "{early}; at the end (t = {:.1} s) the page shows \"{outcome}\" and the full legend; screenshot {} ({size} bytes)",

@@ -5,6 +5,7 @@
 //! stopped again.
 
 use crate::records::{ShardJob, plan, ppide_binary};
+use crate::{TaskError, at};
 use ppide_records::{BenchSetup, merge, outcome_fields};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -61,14 +62,15 @@ impl Drop for Daemons {
     }
 }
 
-fn run(cmd: &mut Command, what: &str) -> Result<String, String> {
-    let out = cmd.output().map_err(|e| format!("{what}: {e}"))?;
+fn run(cmd: &mut Command, what: &str) -> Result<String, TaskError> {
+    let out = cmd.output().map_err(at(&what))?;
     if !out.status.success() {
         return Err(format!(
             "{what} failed: {}{}",
             String::from_utf8_lossy(&out.stdout),
             String::from_utf8_lossy(&out.stderr)
-        ));
+        )
+        .into());
     }
     Ok(String::from_utf8_lossy(&out.stdout).to_string())
 }
@@ -92,11 +94,11 @@ fn slurm_conf(work: &Path) -> String {
 }
 
 /// Starts munge, slurmctld and slurmd, and waits until the node is idle.
-fn start(work: &Path, conf: &Path) -> Result<Daemons, String> {
+fn start(work: &Path, conf: &Path) -> Result<Daemons, TaskError> {
     for d in ["state", "spool"] {
-        std::fs::create_dir_all(work.join(d)).map_err(|e| format!("{d}: {e}"))?;
+        std::fs::create_dir_all(work.join(d)).map_err(at(&d))?;
     }
-    std::fs::write(conf, slurm_conf(work)).map_err(|e| format!("slurm.conf: {e}"))?;
+    std::fs::write(conf, slurm_conf(work)).map_err(at("slurm.conf"))?;
     let key = work.join("munge.key");
     run(
         Command::new("mungekey")
@@ -133,7 +135,7 @@ fn start(work: &Path, conf: &Path) -> Result<Daemons, String> {
             .stderr(log)
             .stdin(Stdio::null())
             .spawn()
-            .map_err(|e| format!("{bin}: {e}"))?;
+            .map_err(at(&bin))?;
         daemons.children.push(child);
     }
     let clock = Instant::now();
@@ -150,14 +152,15 @@ fn start(work: &Path, conf: &Path) -> Result<Daemons, String> {
         if clock.elapsed() > NODE_TIMEOUT {
             return Err(format!(
                 "the node is `{state}`, not idle, after {NODE_TIMEOUT:?} (logs in {w})"
-            ));
+            )
+            .into());
         }
         std::thread::sleep(Duration::from_millis(250));
     }
 }
 
 /// Submits the array script over the plan and waits for every task.
-fn submit(root: &Path, work: &Path, conf: &Path, bin: &Path) -> Result<(), String> {
+fn submit(root: &Path, work: &Path, conf: &Path, bin: &Path) -> Result<(), TaskError> {
     run(
         Command::new("sbatch")
             .arg("--wait")
@@ -173,11 +176,11 @@ fn submit(root: &Path, work: &Path, conf: &Path, bin: &Path) -> Result<(), Strin
 }
 
 /// The merged shards' lines against the single run's, outcome field by outcome field.
-fn compare(jobs: &[ShardJob], single: &Path) -> Result<usize, String> {
+fn compare(jobs: &[ShardJob], single: &Path) -> Result<usize, TaskError> {
     let read = |p: &Path| {
         std::fs::read_to_string(p)
             .map(|t| (p.display().to_string(), t))
-            .map_err(|e| format!("{}: {e}", p.display()))
+            .map_err(at(p.display()))
     };
     let shards = jobs
         .iter()
@@ -190,7 +193,8 @@ fn compare(jobs: &[ShardJob], single: &Path) -> Result<usize, String> {
             "{} runs merged, {} in the single run",
             merged.runs.len(),
             whole.runs.len()
-        ));
+        )
+        .into());
     }
     for (a, b) in merged.runs.iter().zip(&whole.runs) {
         if outcome_fields(&a.fields) != outcome_fields(&b.fields) {
@@ -200,14 +204,15 @@ fn compare(jobs: &[ShardJob], single: &Path) -> Result<usize, String> {
                 a.key,
                 a.line(),
                 b.line()
-            ));
+            )
+            .into());
         }
     }
     Ok(merged.runs.len())
 }
 
 /// `ppide summarize --markdown` of these files.
-fn table_rows(bin: &Path, files: &[&Path]) -> Result<String, String> {
+fn table_rows(bin: &Path, files: &[&Path]) -> Result<String, TaskError> {
     run(
         Command::new(bin)
             .arg("summarize")
@@ -218,12 +223,12 @@ fn table_rows(bin: &Path, files: &[&Path]) -> Result<String, String> {
 }
 
 /// The whole test; the daemons are stopped whatever happens.
-pub fn cluster_test(root: &Path, progress: &dyn Fn(&str)) -> Result<(), String> {
+pub fn cluster_test(root: &Path, progress: &dyn Fn(&str)) -> Result<(), TaskError> {
     let clock = Instant::now();
     let bin = ppide_binary(root)?;
     let work = root.join(WORK_DIR);
     let _ = std::fs::remove_dir_all(&work);
-    std::fs::create_dir_all(&work).map_err(|e| format!("{}: {e}", work.display()))?;
+    std::fs::create_dir_all(&work).map_err(at(work.display()))?;
     let conf = work.join("slurm.conf");
     let daemons = start(&work, &conf)?;
     progress(&format!(
@@ -258,9 +263,9 @@ pub fn cluster_test(root: &Path, progress: &dyn Fn(&str)) -> Result<(), String> 
     let outs: Vec<&Path> = jobs.iter().map(|j| j.out.as_path()).collect();
     let rows = table_rows(&bin, &outs)?;
     if rows != table_rows(&bin, &[&single])? {
-        return Err(format!(
-            "the merged Table 3 rows differ from the single run's:\n{rows}"
-        ));
+        return Err(
+            format!("the merged Table 3 rows differ from the single run's:\n{rows}").into(),
+        );
     }
     progress(&format!(
         "{runs} runs of {SHARDS} shards equal the single run's; the rows:\n{rows}"

@@ -8,6 +8,7 @@
 //! release) only `cargo xtask coverage` rewrites. Numbers are compared at their printed
 //! precision (`crate::fresh`), as the other generated documents are.
 
+use crate::{TaskError, at};
 use ppide_coverage::{
     Config, Coverage, DEFAULT_ALPHA, PEDESTRIAN_LEADS, PRIOR_SPEED, SCENE_LEADS, SCENE_ROUNDS,
     recordings, scenes,
@@ -54,7 +55,7 @@ const WINDOWS: [usize; 4] = [100, 300, 1000, 3000];
 const PRIOR_SPEEDS: [f64; 4] = [0.5, 1.0, 1.5, 2.0];
 
 /// The ETH/UCY benchmarks' recordings, parsed.
-pub fn load() -> Result<Vec<(&'static str, Vec<Recording>)>, String> {
+pub fn load() -> Result<Vec<(&'static str, Vec<Recording>)>, TaskError> {
     let dir = crate::workspace_root().join(crate::pedestrians::DATA_DIR);
     BENCHMARKS
         .iter()
@@ -62,10 +63,10 @@ pub fn load() -> Result<Vec<(&'static str, Vec<Recording>)>, String> {
             let recs = files
                 .iter()
                 .map(|f| {
-                    let bytes = std::fs::read(dir.join(f)).map_err(|e| format!("{f}: {e}"))?;
-                    parse(&bytes).map_err(|e| format!("{f}: {e}"))
+                    let bytes = std::fs::read(dir.join(f)).map_err(at(&f))?;
+                    parse(&bytes).map_err(at(&f))
                 })
-                .collect::<Result<Vec<_>, String>>()?;
+                .collect::<Result<Vec<_>, TaskError>>()?;
             Ok((name, recs))
         })
         .collect()

@@ -5,6 +5,7 @@
 //! the records.
 
 use crate::records::RecordSet;
+use crate::{TaskError, at};
 use ppide_pedestrians::{BENCHMARKS, ImportOptions, Recording, SECONDS_PER_FRAME, import, parse};
 use ppide_planner::{RunReport, SimConfig, run};
 use ppide_predict::PredictorKind;
@@ -37,7 +38,7 @@ pub fn section_of(file: &str) -> String {
 }
 
 /// The crossings section, from the committed records.
-pub fn committed_markdown() -> Result<String, String> {
+pub fn committed_markdown() -> Result<String, TaskError> {
     let dir = crate::workspace_root().join(CROSSINGS_RECORDS);
     markdown(&RecordSet::load(&dir)?)
 }
@@ -99,7 +100,7 @@ pub struct Attempt {
     /// The window's start, s from the recording's first frame.
     pub from: f64,
     /// The scenario, or why there is none.
-    pub problem: Result<DynamicProblem, String>,
+    pub problem: Result<DynamicProblem, TaskError>,
 }
 
 /// A recording's length, s (first to last frame).
@@ -114,15 +115,15 @@ fn duration(rec: &Recording) -> f64 {
 }
 
 /// One window of a recording as a dynamic problem, or why it is none.
-fn crossing(rec: &Recording, from: f64) -> Result<DynamicProblem, String> {
+fn crossing(rec: &Recording, from: f64) -> Result<DynamicProblem, TaskError> {
     let opts = ImportOptions {
         from: Some(from),
         to: Some(from + CROSSING_SECONDS),
         ..ImportOptions::default()
     };
-    let mut s = import(rec, &opts).map_err(|e| format!("import: {e}"))?;
+    let mut s = import(rec, &opts).map_err(at("import"))?;
     s.time_limit = Some(CROSSING_SECONDS);
-    s.validate_dynamic().map_err(|e| format!("scenario: {e}"))
+    s.validate_dynamic().map_err(at("scenario"))
 }
 
 /// The crossings of one benchmark: [`CROSSINGS`] windows of [`CROSSING_SECONDS`], starting
@@ -135,8 +136,8 @@ pub fn attempts(files: &[&'static str]) -> Vec<Attempt> {
     let mut out: Vec<Attempt> = Vec::new();
     for &file in files {
         let rec = std::fs::read(dir.join(file))
-            .map_err(|e| format!("{file}: {e}"))
-            .and_then(|bytes| parse(&bytes).map_err(|e| format!("{file}: {e}")));
+            .map_err(at(&file))
+            .and_then(|bytes| parse(&bytes).map_err(at(&file)));
         let windows = match &rec {
             Ok(rec) => (duration(rec) / CROSSING_SECONDS).floor() as usize,
             Err(_) => CROSSINGS,
@@ -145,7 +146,7 @@ pub fn attempts(files: &[&'static str]) -> Vec<Attempt> {
             let from = k as f64 * CROSSING_SECONDS;
             let problem = match &rec {
                 Ok(rec) => crossing(rec, from),
-                Err(e) => Err(e.clone()),
+                Err(e) => Err(TaskError::Found(e.to_string())),
             };
             out.push(Attempt {
                 index: out.len(),
@@ -201,17 +202,17 @@ fn run_one(problem: &DynamicProblem, setup: &CrossingSetup) -> RunReport {
 }
 
 /// A run's record line: the report and its crossing's index.
-fn record(k: usize, report: &RunReport) -> Result<Record, String> {
+fn record(k: usize, report: &RunReport) -> Result<Record, TaskError> {
     let mut v = serde_json::to_value(report).map_err(|e| e.to_string())?;
     v["crossing"] = serde_json::json!(k);
     let serde_json::Value::Object(fields) = v else {
-        return Err("a run report is a JSON object".to_string());
+        return Err("a run report is a JSON object".into());
     };
-    Record::from_fields(fields, "crossing")
+    Ok(Record::from_fields(fields, "crossing")?)
 }
 
 /// Runs every batch of crossings; `commit` names the build.
-pub fn run_records(commit: &str, progress: &dyn Fn(&str)) -> Result<Vec<Records>, String> {
+pub fn run_records(commit: &str, progress: &dyn Fn(&str)) -> Result<Vec<Records>, TaskError> {
     let mut out = Vec::new();
     for setup in setups() {
         let clock = std::time::Instant::now();
@@ -247,9 +248,9 @@ pub fn run_records(commit: &str, progress: &dyn Fn(&str)) -> Result<Vec<Records>
 }
 
 /// Reruns one crossing of a batch; an error says what differs from its record.
-pub fn rerun(batch: &Records, run: &Record) -> Result<(), String> {
+pub fn rerun(batch: &Records, run: &Record) -> Result<(), TaskError> {
     let setup: CrossingSetup =
-        serde_json::from_value(batch.header.setup.clone()).map_err(|e| format!("setup: {e}"))?;
+        serde_json::from_value(batch.header.setup.clone()).map_err(at("setup"))?;
     let (k, problem) = crossings(&setup.files)
         .into_iter()
         .find(|(k, _)| *k as u64 == run.key)
@@ -259,10 +260,7 @@ pub fn rerun(batch: &Records, run: &Record) -> Result<(), String> {
     if diff.is_empty() {
         Ok(())
     } else {
-        Err(format!(
-            "does not reproduce its record: {}",
-            diff.join("; ")
-        ))
+        Err(format!("does not reproduce its record: {}", diff.join("; ")).into())
     }
 }
 
@@ -322,21 +320,21 @@ impl Row {
 }
 
 /// The batch of crossings with this setup.
-fn get<'a>(set: &'a RecordSet, setup: &CrossingSetup) -> Result<&'a Records, String> {
+fn get<'a>(set: &'a RecordSet, setup: &CrossingSetup) -> Result<&'a Records, TaskError> {
     let wanted = serde_json::to_value(setup).unwrap_or_default();
     set.batches
         .iter()
         .find(|b| b.header.kind == "crossings" && b.header.setup == wanted)
         .ok_or_else(|| {
-            format!(
+            TaskError::Found(format!(
                 "{CROSSINGS_RECORDS}: no records of {} {} {}: run `cargo xtask pedestrians`",
                 setup.benchmark, setup.planner, setup.predictor
-            )
+            ))
         })
 }
 
 /// The crossings section of docs/pedestrians.md, from the records of every batch.
-pub fn markdown(set: &RecordSet) -> Result<String, String> {
+pub fn markdown(set: &RecordSet) -> Result<String, TaskError> {
     let mut out = String::new();
     let _ = writeln!(
         out,

@@ -189,9 +189,26 @@ pub struct Runner {
     pub light: bool,
 }
 
+/// Why a document's commands could not be run: its scratch folder or the shell failed.
+#[derive(Debug)]
+pub struct DocsError {
+    /// What failed ("cannot run bash", or the folder).
+    pub what: String,
+    /// Why.
+    pub source: std::io::Error,
+}
+
+impl std::fmt::Display for DocsError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.what, self.source)
+    }
+}
+
+impl std::error::Error for DocsError {}
+
 impl Runner {
     /// The command's exit status and what it printed (stdout and stderr together).
-    fn run(&self, dir: &Path, command: &str) -> Result<(bool, String), String> {
+    fn run(&self, dir: &Path, command: &str) -> Result<(bool, String), DocsError> {
         let path = format!(
             "{}:{}",
             self.bin_dir.display(),
@@ -202,7 +219,10 @@ impl Runner {
             .current_dir(dir)
             .env("PATH", path)
             .output()
-            .map_err(|e| format!("cannot run bash: {e}"))?;
+            .map_err(|source| DocsError {
+                what: "cannot run bash".into(),
+                source,
+            })?;
         Ok((
             out.status.success(),
             String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -210,11 +230,14 @@ impl Runner {
     }
 
     /// A fresh scratch folder at `dir` with `data/` linked to the repository's.
-    fn scratch(&self, dir: &Path) -> Result<(), String> {
+    fn scratch(&self, dir: &Path) -> Result<(), DocsError> {
         let _ = std::fs::remove_dir_all(dir);
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        std::os::unix::fs::symlink(self.root.join("data"), dir.join("data"))
-            .map_err(|e| format!("{}: {e}", dir.display()))
+        let at = |source| DocsError {
+            what: dir.display().to_string(),
+            source,
+        };
+        std::fs::create_dir_all(dir).map_err(at)?;
+        std::os::unix::fs::symlink(self.root.join("data"), dir.join("data")).map_err(at)
     }
 }
 
@@ -235,7 +258,7 @@ pub struct Report {
 }
 
 /// Runs a document's commands in scratch folder `dir` and regenerates its output blocks.
-pub fn process(text: &str, runner: &Runner, dir: &Path) -> Result<Report, String> {
+pub fn process(text: &str, runner: &Runner, dir: &Path) -> Result<Report, DocsError> {
     runner.scratch(dir)?;
     let mut report = Report::default();
     let mut regenerated = String::with_capacity(text.len());

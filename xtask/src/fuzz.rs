@@ -10,6 +10,7 @@
 //! - fuzz/target/artifacts/TARGET/: crash-, timeout-, oom- and slow-unit- files;
 //! - fuzz/target/logs/TARGET.log: libFuzzer's output.
 
+use crate::{TaskError, at, spawn};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -154,15 +155,15 @@ pub fn slowest_replay(log: &str) -> Option<(String, u64)> {
 
 /// The host's target triple (from `rustc -vV`): building for it explicitly keeps the
 /// coverage flags off build scripts and proc macros, as cargo-fuzz does.
-fn host_triple() -> Result<String, String> {
+fn host_triple() -> Result<String, TaskError> {
     let out = Command::new("rustc")
         .arg("-vV")
         .output()
-        .map_err(|e| format!("cannot run rustc: {e}"))?;
+        .map_err(spawn("rustc"))?;
     String::from_utf8_lossy(&out.stdout)
         .lines()
         .find_map(|l| l.strip_prefix("host: ").map(str::to_string))
-        .ok_or_else(|| "rustc -vV names no host".to_string())
+        .ok_or_else(|| "rustc -vV names no host".into())
 }
 
 fn files_in(dir: &Path) -> Vec<PathBuf> {
@@ -194,21 +195,21 @@ pub struct Outcome {
 
 /// Runs libFuzzer with `args`, its output to `log`; returns the log's text and whether it
 /// exited successfully.
-fn libfuzzer(binary: &Path, args: &[String], log: &Path) -> Result<(String, bool), String> {
-    let file = std::fs::File::create(log).map_err(|e| format!("{}: {e}", log.display()))?;
+fn libfuzzer(binary: &Path, args: &[String], log: &Path) -> Result<(String, bool), TaskError> {
+    let file = std::fs::File::create(log).map_err(at(log.display()))?;
     let status = Command::new(binary)
         .args(args)
         .stdin(Stdio::null())
         .stdout(file.try_clone().map_err(|e| e.to_string())?)
         .stderr(file)
         .status()
-        .map_err(|e| format!("cannot run {}: {e}", binary.display()))?;
-    let text = std::fs::read_to_string(log).map_err(|e| format!("{}: {e}", log.display()))?;
+        .map_err(spawn(binary.display()))?;
+    let text = std::fs::read_to_string(log).map_err(at(log.display()))?;
     Ok((text, status.success()))
 }
 
 /// Builds the fuzz crate; returns the directory of its binaries.
-pub fn build(root: &Path) -> Result<PathBuf, String> {
+pub fn build(root: &Path) -> Result<PathBuf, TaskError> {
     let triple = host_triple()?;
     let manifest = root.join("fuzz/Cargo.toml");
     eprintln!("xtask: building the fuzz targets (stable toolchain, sanitizer coverage)");
@@ -227,7 +228,7 @@ pub fn build(root: &Path) -> Result<PathBuf, String> {
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         .env_remove("CARGO_TARGET_DIR")
         .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
+        .map_err(spawn("cargo"))?;
     if !status.success() {
         return Err("building fuzz/ failed".into());
     }
@@ -241,7 +242,7 @@ pub fn run_target(
     bin: &Path,
     target: &str,
     (seconds, runs): (u64, Option<u64>),
-) -> Result<Outcome, String> {
+) -> Result<Outcome, TaskError> {
     let fuzz = root.join("fuzz");
     let binary = bin.join(target);
     let seeds = fuzz.join("corpus").join(target);
@@ -250,7 +251,7 @@ pub fn run_target(
     let artifacts = fuzz.join("target/artifacts").join(target);
     let logs = fuzz.join("target/logs");
     for dir in [&scratch, &artifacts, &logs] {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(at(dir.display()))?;
     }
     let common = vec![
         format!("-timeout={TIMEOUT_SECS}"),
@@ -320,7 +321,7 @@ fn replay(
     committed: &[PathBuf],
     (common, logs): (&[String], &Path),
     outcome: &mut Outcome,
-) -> Result<bool, String> {
+) -> Result<bool, TaskError> {
     outcome.replayed = committed.len();
     if committed.is_empty() {
         return Ok(false);

@@ -6,6 +6,7 @@ pub mod coverage;
 pub mod crowdnav;
 pub mod crowds;
 pub mod docs;
+pub mod error;
 pub mod fresh;
 pub mod fuzz;
 pub mod paper;
@@ -17,6 +18,8 @@ pub mod records;
 pub mod table3;
 pub mod tables_task;
 pub mod verify;
+
+pub use error::{TaskError, at, spawn};
 
 /// Where `cargo xtask tables` writes, relative to the workspace root.
 pub const TABLES_PATH: &str = "docs/tables.md";
@@ -83,7 +86,7 @@ pub fn full_section(file: &str) -> String {
 /// The committed records of the full section and their scale, exactly the batches it needs.
 pub fn committed_records(
     root: &std::path::Path,
-) -> Result<(records::RecordSet, table3::Scale), String> {
+) -> Result<(records::RecordSet, table3::Scale), TaskError> {
     let scale = records::committed_scale(root)?;
     let all = records::RecordSet::load(&root.join(records::TABLES_RECORDS))?;
     let (set, extra) = all.select(&table3::batches(scale))?;
@@ -92,7 +95,8 @@ pub fn committed_records(
             "{}: records of no table: {}",
             records::TABLES_RECORDS,
             extra.join(", ")
-        ));
+        )
+        .into());
     }
     Ok((set, scale))
 }
@@ -102,7 +106,7 @@ pub fn committed_records(
 pub fn tables_files(
     set: &records::RecordSet,
     scale: table3::Scale,
-) -> Result<(String, Files), String> {
+) -> Result<(String, Files), TaskError> {
     let (full, full_files) = table3::full_markdown(set, scale)?;
     let mut files = quick_files();
     files.extend(full_files);
@@ -111,13 +115,13 @@ pub fn tables_files(
 
 /// Writes generated files under the workspace root, naming each on stderr; the first failure
 /// ends it, naming the file.
-pub fn write_files(root: &std::path::Path, files: &[(String, String)]) -> Result<(), String> {
+pub fn write_files(root: &std::path::Path, files: &[(String, String)]) -> Result<(), TaskError> {
     for (f, text) in files {
         let target = root.join(f);
         if let Some(dir) = target.parent() {
             let _ = std::fs::create_dir_all(dir);
         }
-        std::fs::write(&target, text).map_err(|e| format!("{}: {e}", target.display()))?;
+        std::fs::write(&target, text).map_err(at(target.display()))?;
         eprintln!("wrote {f}");
     }
     Ok(())

@@ -66,6 +66,7 @@
 use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser};
 use std::process::{Command, ExitCode};
+use xtask::{TaskError, at};
 
 /// Repository chores for ppide.
 #[derive(Parser)]
@@ -312,7 +313,7 @@ fn perf(check: bool, reuse: Option<&std::path::Path>) -> ExitCode {
     let run = match reuse {
         Some(f) => std::fs::read(f)
             .map(|b| String::from_utf8_lossy(&b).into_owned())
-            .map_err(|e| format!("{}: {e}", f.display())),
+            .map_err(at(f.display())),
         None => perf::run_bench(&root, check),
     };
     let stdout = match run {
@@ -584,7 +585,7 @@ fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
 
 /// Runs every crowd crossing, replaces the committed records with the runs' and returns the
 /// section built from them.
-fn crossings(root: &std::path::Path, progress: &dyn Fn(&str)) -> Result<String, String> {
+fn crossings(root: &std::path::Path, progress: &dyn Fn(&str)) -> Result<String, TaskError> {
     let commit = xtask::records::git_commit(root);
     let batches = xtask::crowds::run_records(&commit, progress)?;
     let set = xtask::records::RecordSet { batches };

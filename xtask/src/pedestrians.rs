@@ -22,6 +22,7 @@ pub use picture::picture;
 pub use prose::{fast_markdown, medium_markdown, slow_markdown};
 pub use published::published_cv;
 
+use crate::{TaskError, at};
 use ppide_geometry::DVec2;
 use ppide_pedestrians::{
     BENCHMARKS, Evaluation, Input, MAX_BYTES, MAX_LINES, MAX_RECORDINGS, MAX_WINDOWS, Method,
@@ -64,7 +65,7 @@ pub struct Benchmark {
 }
 
 /// Reads and cuts the five benchmarks from data/eth-ucy.
-pub fn load() -> Result<Vec<Benchmark>, String> {
+pub fn load() -> Result<Vec<Benchmark>, TaskError> {
     let dir = crate::workspace_root().join(DATA_DIR);
     BENCHMARKS
         .iter()
@@ -72,12 +73,12 @@ pub fn load() -> Result<Vec<Benchmark>, String> {
             let recs: Vec<Recording> = files
                 .iter()
                 .map(|f| {
-                    let bytes = std::fs::read(dir.join(f)).map_err(|e| format!("{f}: {e}"))?;
-                    parse(&bytes).map_err(|e| format!("{f}: {e}"))
+                    let bytes = std::fs::read(dir.join(f)).map_err(at(&f))?;
+                    parse(&bytes).map_err(at(&f))
                 })
                 .collect::<Result<_, _>>()?;
-            let w = windows(&recs, &STANDARD).map_err(|e| format!("{name}: {e}"))?;
-            let s = windows(&recs, &SOCIAL_GAN).map_err(|e| format!("{name}: {e}"))?;
+            let w = windows(&recs, &STANDARD).map_err(at(&name))?;
+            let s = windows(&recs, &SOCIAL_GAN).map_err(at(&name))?;
             Ok(Benchmark {
                 name,
                 files,
@@ -128,7 +129,7 @@ pub fn files_keeping(
     data: &[Benchmark],
     current: &str,
     medium: bool,
-) -> Result<crate::Files, String> {
+) -> Result<crate::Files, TaskError> {
     let (fast, _) = fast_markdown(data, &|_| {});
     let medium = if medium {
         medium_markdown(data, &|_| {}).0

@@ -9,6 +9,7 @@
 //! in its facts-only mode (`PEER_FACTS_ONLY=1`, no timing) and fails when the table's facts are
 //! stale.
 
+use crate::{TaskError, spawn};
 use std::path::Path;
 use std::process::{Command, Stdio};
 
@@ -69,7 +70,7 @@ pub fn parse_facts(stdout: &str) -> Vec<Facts> {
 }
 
 /// Runs the peer benchmark (`facts_only`: without timing); its stdout.
-pub fn run_bench(root: &Path, facts_only: bool) -> Result<String, String> {
+pub fn run_bench(root: &Path, facts_only: bool) -> Result<String, TaskError> {
     let mut cmd = Command::new(env!("CARGO"));
     cmd.current_dir(root)
         .args(["bench", "-p", "ppide-search", "--bench", "peer", "--"])
@@ -79,7 +80,7 @@ pub fn run_bench(root: &Path, facts_only: bool) -> Result<String, String> {
     if facts_only {
         cmd.env("PEER_FACTS_ONLY", "1");
     }
-    let out = cmd.output().map_err(|e| format!("cannot run cargo: {e}"))?;
+    let out = cmd.output().map_err(spawn("cargo"))?;
     if !out.status.success() {
         return Err("the peer benchmark failed".into());
     }

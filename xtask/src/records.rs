@@ -2,6 +2,7 @@
 //! `ppide bench`, gathering shards from a directory, and verifying them by rerunning runs.
 
 use crate::table3::Scale;
+use crate::{TaskError, at};
 use ppide_records::{BenchSetup, Records, merge_all};
 use std::path::{Path, PathBuf};
 
@@ -13,8 +14,8 @@ pub const TABLES_RECORDS: &str = "data/records/tables";
 pub const SHARDS_DIR: &str = "target/records/tables";
 
 /// Record files in a directory (`*.jsonl` and `*.jsonl.gz`), sorted by name.
-fn record_files(dir: &Path) -> Result<Vec<PathBuf>, String> {
-    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+fn record_files(dir: &Path) -> Result<Vec<PathBuf>, TaskError> {
+    let entries = std::fs::read_dir(dir).map_err(at(dir.display()))?;
     let mut files: Vec<PathBuf> = entries
         .flatten()
         .map(|e| e.path())
@@ -35,11 +36,11 @@ pub struct RecordSet {
 
 impl RecordSet {
     /// Every batch whose shards are in `dir`, merged (every shard of each present).
-    pub fn load(dir: &Path) -> Result<RecordSet, String> {
+    pub fn load(dir: &Path) -> Result<RecordSet, TaskError> {
         let mut texts = Vec::new();
         for f in record_files(dir)? {
-            let bytes = std::fs::read(&f).map_err(|e| format!("{}: {e}", f.display()))?;
-            let text = ppide_records::text(&bytes).map_err(|e| format!("{}: {e}", f.display()))?;
+            let bytes = std::fs::read(&f).map_err(at(f.display()))?;
+            let text = ppide_records::text(&bytes).map_err(at(f.display()))?;
             texts.push((f.display().to_string(), text));
         }
         let batches = merge_all(&texts).map_err(|e| e.to_string())?;
@@ -47,7 +48,7 @@ impl RecordSet {
     }
 
     /// The batch of `ppide bench` with this setup.
-    pub fn get(&self, setup: &BenchSetup) -> Result<&Records, String> {
+    pub fn get(&self, setup: &BenchSetup) -> Result<&Records, TaskError> {
         // Compared as setups, not as JSON: a header written before a setting existed reads
         // as that setting's default.
         self.batches
@@ -58,17 +59,17 @@ impl RecordSet {
                         .is_ok_and(|s| s == *setup)
             })
             .ok_or_else(|| {
-                format!(
+                TaskError::Found(format!(
                     "no records of `ppide bench {}` ({})",
                     setup.args().join(" "),
                     setup.name()
-                )
+                ))
             })
     }
 
     /// Exactly these batches, in this order: an error names the first missing one, and
     /// batches of no table are left out (named in `extra`).
-    pub fn select(&self, setups: &[BenchSetup]) -> Result<(RecordSet, Vec<String>), String> {
+    pub fn select(&self, setups: &[BenchSetup]) -> Result<(RecordSet, Vec<String>), TaskError> {
         let batches = setups
             .iter()
             .map(|s| self.get(s).cloned())
@@ -156,36 +157,36 @@ pub fn git_commit(root: &Path) -> String {
 }
 
 /// Replaces the record files in `dir` (relative to `root`) with the set's.
-pub fn write_set(root: &Path, dir: &str, set: &RecordSet) -> Result<(), String> {
+pub fn write_set(root: &Path, dir: &str, set: &RecordSet) -> Result<(), TaskError> {
     let path = root.join(dir);
-    std::fs::create_dir_all(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    std::fs::create_dir_all(&path).map_err(at(path.display()))?;
     let files = set.files();
     for old in record_files(&path)? {
         let name = old.file_name().and_then(|n| n.to_str()).unwrap_or("");
         if !files.iter().any(|(f, _)| f == name) {
-            std::fs::remove_file(&old).map_err(|e| format!("{}: {e}", old.display()))?;
+            std::fs::remove_file(&old).map_err(at(old.display()))?;
         }
     }
     for (name, bytes) in &files {
-        std::fs::write(path.join(name), bytes).map_err(|e| format!("{name}: {e}"))?;
+        std::fs::write(path.join(name), bytes).map_err(at(&name))?;
     }
     eprintln!("wrote {dir}/: {} record files", files.len());
     Ok(())
 }
 
 /// The scale the committed records were made at (`scale.json` beside them).
-pub fn committed_scale(root: &Path) -> Result<Scale, String> {
+pub fn committed_scale(root: &Path) -> Result<Scale, TaskError> {
     let path = root.join(TABLES_RECORDS).join("scale.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+    let text = std::fs::read_to_string(&path).map_err(at(path.display()))?;
+    serde_json::from_str(&text).map_err(at(path.display()))
 }
 
 /// Replaces the committed records with these (and their scale); files of other batches go.
-pub fn write_committed(root: &Path, set: &RecordSet, scale: Scale) -> Result<(), String> {
+pub fn write_committed(root: &Path, set: &RecordSet, scale: Scale) -> Result<(), TaskError> {
     write_set(root, TABLES_RECORDS, set)?;
     let scale = serde_json::to_string(&scale).unwrap_or_default() + "\n";
     let path = root.join(TABLES_RECORDS).join("scale.json");
-    std::fs::write(&path, scale).map_err(|e| format!("{}: {e}", path.display()))
+    std::fs::write(&path, scale).map_err(at(path.display()))
 }
 
 /// One shard to make: its `ppide bench` arguments and its output file.
@@ -232,7 +233,7 @@ pub fn shell_word(w: &str) -> String {
 /// Builds `ppide` in the profile xtask itself was built in (release under `cargo xtask`, the
 /// dev profile under `cargo run -p xtask`, where `cargo test` has built it already) and
 /// returns its path.
-pub fn ppide_binary(root: &Path) -> Result<PathBuf, String> {
+pub fn ppide_binary(root: &Path) -> Result<PathBuf, TaskError> {
     let release = !cfg!(debug_assertions);
     let mut args = vec!["build", "--quiet", "-p", "ppide-cli"];
     if release {
@@ -242,9 +243,9 @@ pub fn ppide_binary(root: &Path) -> Result<PathBuf, String> {
         .args(&args)
         .current_dir(root)
         .status()
-        .map_err(|e| format!("cargo: {e}"))?;
+        .map_err(at("cargo"))?;
     if !status.success() {
-        return Err(format!("cargo {} failed", args.join(" ")));
+        return Err(format!("cargo {} failed", args.join(" ")).into());
     }
     let target =
         std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
@@ -255,7 +256,11 @@ pub fn ppide_binary(root: &Path) -> Result<PathBuf, String> {
 
 /// Runs the jobs whose output file does not exist yet, one after the other (each uses every
 /// core); so rerunning resumes after a failure.
-pub fn run_missing(bin: &Path, jobs: &[ShardJob], progress: &dyn Fn(&str)) -> Result<(), String> {
+pub fn run_missing(
+    bin: &Path,
+    jobs: &[ShardJob],
+    progress: &dyn Fn(&str),
+) -> Result<(), TaskError> {
     let todo: Vec<&ShardJob> = jobs.iter().filter(|j| !j.out.exists()).collect();
     progress(&format!(
         "{} of {} shards to make ({} already there)",
@@ -265,19 +270,20 @@ pub fn run_missing(bin: &Path, jobs: &[ShardJob], progress: &dyn Fn(&str)) -> Re
     ));
     for (k, job) in todo.iter().enumerate() {
         if let Some(dir) = job.out.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            std::fs::create_dir_all(dir).map_err(at(dir.display()))?;
         }
         let clock = std::time::Instant::now();
         let out = std::process::Command::new(bin)
             .args(&job.args)
             .output()
-            .map_err(|e| format!("{}: {e}", bin.display()))?;
+            .map_err(at(bin.display()))?;
         if !out.status.success() {
             return Err(format!(
                 "ppide {} failed: {}",
                 job.args.join(" "),
                 String::from_utf8_lossy(&out.stderr).trim()
-            ));
+            )
+            .into());
         }
         progress(&format!(
             "[{}/{}] {}: {:.1} s",

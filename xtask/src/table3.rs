@@ -3,6 +3,7 @@
 //! built from those batches' records ([`full_markdown`]). The smoke version runs in-process.
 //! A new row is one more entry in a row list; a new table, one more batch list and renderer.
 
+use crate::TaskError;
 use crate::paper::TABLE3;
 use crate::records::RecordSet;
 use ppide_astar::GridAstar;
@@ -356,7 +357,7 @@ fn size_outcomes(
     records: &RecordSet,
     size: (usize, usize),
     sims: u64,
-) -> Result<Vec<Outcome>, String> {
+) -> Result<Vec<Outcome>, TaskError> {
     let mut out = Vec::new();
     let mut references: Vec<(f64, HashMap<u64, Yardstick>)> = Vec::new();
     for row in &ROWS {
@@ -383,7 +384,10 @@ fn size_outcomes(
 
 /// The full Table 3, the speed sweep and the margin table, from their records, with their
 /// plots.
-pub fn full_markdown(records: &RecordSet, scale: Scale) -> Result<(String, crate::Files), String> {
+pub fn full_markdown(
+    records: &RecordSet,
+    scale: Scale,
+) -> Result<(String, crate::Files), TaskError> {
     let mut files = Vec::new();
     let mut out = String::new();
     out.push_str("## Table 3: PPIDE against A* among moving obstacles\n\n");
@@ -483,7 +487,7 @@ fn r_histogram((n, v): (usize, usize), results: &[Outcome]) -> (String, String) 
 }
 
 /// The timed mode's outcome against its margin: what the default is chosen from.
-fn margin_markdown(records: &RecordSet, sims: u64) -> Result<String, String> {
+fn margin_markdown(records: &RecordSet, sims: u64) -> Result<String, TaskError> {
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -514,7 +518,7 @@ fn margin_markdown(records: &RecordSet, sims: u64) -> Result<String, String> {
 }
 
 /// Success against obstacle speed for every safety mode, with its plot.
-fn sweep_markdown(records: &RecordSet, sims: u64) -> Result<(String, String), String> {
+fn sweep_markdown(records: &RecordSet, sims: u64) -> Result<(String, String), TaskError> {
     use ppide_viz::plot::{Series, line_plot};
     let mut out = String::new();
     out.push_str("\n## Success against obstacle speed (beyond the paper)\n\n");

@@ -1,6 +1,7 @@
 //! `cargo xtask tables`: Table 3 and the paper's tables from the committed records, their
 //! check and verification, and the shards that make new records (docs/cluster.md).
 
+use crate::TaskError;
 use crate::records::{RecordSet, SHARDS_DIR, TABLES_RECORDS, plan, ppide_binary, run_missing};
 use crate::table3::Scale;
 use clap::Args;
@@ -48,7 +49,7 @@ pub struct TablesArgs {
 }
 
 /// Runs `cargo xtask tables` as `args` say.
-pub fn tables(args: &TablesArgs) -> Result<(), String> {
+pub fn tables(args: &TablesArgs) -> Result<(), TaskError> {
     let root = crate::workspace_root();
     let scale = args
         .sims
@@ -96,7 +97,7 @@ fn print_plan(args: &TablesArgs, scale: Scale, dir: &Path) {
 
 /// `--verify N`: reruns `n` runs chosen from `seed` (or a fresh one) among the committed
 /// records of the tables and the crossings; fails unless each reproduces its record.
-fn verify_runs(root: &Path, set: RecordSet, n: usize, seed: Option<u64>) -> Result<(), String> {
+fn verify_runs(root: &Path, set: RecordSet, n: usize, seed: Option<u64>) -> Result<(), TaskError> {
     let crossings = check_crossings(root)?;
     let mut set = set;
     set.batches.extend(crossings.batches);
@@ -114,7 +115,8 @@ fn verify_runs(root: &Path, set: RecordSet, n: usize, seed: Option<u64>) -> Resu
             failures.len(),
             chosen.len(),
             failures.join("\n")
-        ));
+        )
+        .into());
     }
     eprintln!(
         "xtask: {} runs reproduced their records in every outcome field",
@@ -124,7 +126,7 @@ fn verify_runs(root: &Path, set: RecordSet, n: usize, seed: Option<u64>) -> Resu
 }
 
 /// Makes every shard not made yet in target/records/tables (resumable); returns the directory.
-fn run_shards(root: &Path, shards: u64, scale: Scale) -> Result<PathBuf, String> {
+fn run_shards(root: &Path, shards: u64, scale: Scale) -> Result<PathBuf, TaskError> {
     let dir = root.join(SHARDS_DIR);
     let bin = ppide_binary(root)?;
     let clock = std::time::Instant::now();
@@ -141,7 +143,7 @@ fn run_shards(root: &Path, shards: u64, scale: Scale) -> Result<PathBuf, String>
 }
 
 /// The tables' records from the shards in `dir`, committed in place of the old ones.
-fn records_from(root: &Path, dir: &Path, scale: Scale) -> Result<(RecordSet, Scale), String> {
+fn records_from(root: &Path, dir: &Path, scale: Scale) -> Result<(RecordSet, Scale), TaskError> {
     let (set, extra) = RecordSet::load(dir)?.select(&crate::table3::batches(scale))?;
     if !extra.is_empty() {
         progress(&format!(
@@ -160,7 +162,7 @@ fn progress(msg: &str) {
 
 /// The crossings' records, after checking that docs/pedestrians.md's crossings are what they
 /// give, byte for byte.
-fn check_crossings(root: &Path) -> Result<crate::records::RecordSet, String> {
+fn check_crossings(root: &Path) -> Result<crate::records::RecordSet, TaskError> {
     use crate::pedestrians as ped;
     let set = crate::records::RecordSet::load(&root.join(crate::crowds::CROSSINGS_RECORDS))?;
     let current = std::fs::read_to_string(root.join(ped::PEDESTRIANS_PATH)).unwrap_or_default();
@@ -169,7 +171,8 @@ fn check_crossings(root: &Path) -> Result<crate::records::RecordSet, String> {
             "stale: {}: its crossings are not what {} give: run `cargo xtask pedestrians --quick`",
             ped::PEDESTRIANS_PATH,
             crate::crowds::CROSSINGS_RECORDS
-        ));
+        )
+        .into());
     }
     Ok(set)
 }
@@ -187,7 +190,7 @@ fn check_tables(
     root: &Path,
     set: &crate::records::RecordSet,
     scale: crate::table3::Scale,
-) -> Result<(), String> {
+) -> Result<(), TaskError> {
     let (text, files) = crate::tables_files(set, scale)?;
     let current = std::fs::read_to_string(root.join(crate::TABLES_PATH)).unwrap_or_default();
     let mut stale: Vec<String> = files
@@ -207,7 +210,8 @@ fn check_tables(
         return Err(format!(
             "stale: {}: run `cargo xtask tables --quick` (or `cargo xtask tables`) and commit",
             stale.join(", ")
-        ));
+        )
+        .into());
     }
     eprintln!(
         "{} and its pictures are what the code and {} give",

@@ -2,6 +2,7 @@
 //! committed records, rerun alone, must reproduce their records in every outcome field.
 
 use crate::records::RecordSet;
+use crate::{TaskError, at};
 use ppide_records::{BenchSetup, Record, Records, outcome_fields};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -52,20 +53,21 @@ pub fn alone(setup: &BenchSetup, run: &Record) -> Vec<String> {
 }
 
 /// Reruns one run of a `ppide bench` batch with the binary; an error says what differs.
-pub fn rerun(bin: &Path, batch: &Records, run: &Record) -> Result<(), String> {
+pub fn rerun(bin: &Path, batch: &Records, run: &Record) -> Result<(), TaskError> {
     let setup: BenchSetup =
-        serde_json::from_value(batch.header.setup.clone()).map_err(|e| format!("setup: {e}"))?;
+        serde_json::from_value(batch.header.setup.clone()).map_err(at("setup"))?;
     let args = alone(&setup, run);
     let out = std::process::Command::new(bin)
         .args(&args)
         .output()
-        .map_err(|e| format!("{}: {e}", bin.display()))?;
+        .map_err(at(bin.display()))?;
     if !out.status.success() {
         return Err(format!(
             "ppide {} failed: {}",
             args.join(" "),
             String::from_utf8_lossy(&out.stderr).trim()
-        ));
+        )
+        .into());
     }
     let text = String::from_utf8_lossy(&out.stdout);
     let line = text.lines().nth(1).ok_or("no run line")?;
@@ -78,7 +80,8 @@ pub fn rerun(bin: &Path, batch: &Records, run: &Record) -> Result<(), String> {
             "`ppide {}` does not reproduce its record: {}",
             args.join(" "),
             diff.join("; ")
-        ))
+        )
+        .into())
     }
 }
 

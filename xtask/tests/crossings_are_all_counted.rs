@@ -45,6 +45,6 @@ fn an_unreadable_recording_fails_every_crossing_still_wanted_with_the_reason() {
         let Err(e) = &x.problem else {
             panic!("crossing {} imported from nothing", x.index)
         };
-        assert!(e.starts_with("no-such-recording.txt: "), "{e}");
+        assert!(e.to_string().starts_with("no-such-recording.txt: "), "{e}");
     }
 }

@@ -390,5 +390,5 @@ fn record(
     let serde_json::Value::Object(fields) = v else {
         return Err(Failure::input("a run report is a JSON object"));
     };
-    Record::from_fields(fields, "seed").map_err(Failure::input)
+    Record::from_fields(fields, "seed").map_err(|e| Failure::input(e.to_string()))
 }

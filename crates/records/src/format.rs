@@ -4,6 +4,7 @@ use crate::shard::Shard;
 use ppide_trace::RunReport;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
+use std::fmt;
 use std::io::Read;
 
 /// The format version, the header's `records` field. A reader refuses any other.
@@ -136,31 +137,78 @@ pub struct Record {
     pub report: RunReport,
 }
 
+/// What is wrong with one run line, without the file and line (the caller adds them).
+#[derive(Debug)]
+pub enum LineError {
+    /// Not JSON (a line cut short, most often).
+    Malformed(serde_json::Error),
+    /// JSON, but not an object.
+    NotAnObject,
+    /// The key field is missing or not an unsigned integer.
+    NoKey(String),
+    /// The fields are not a run report.
+    NotAReport(serde_json::Error),
+}
+
+impl fmt::Display for LineError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LineError::Malformed(e) => write!(f, "truncated or malformed record: {e}"),
+            LineError::NotAnObject => f.write_str("a record must be a JSON object"),
+            LineError::NoKey(key) => write!(f, "no `{key}` (an unsigned integer)"),
+            LineError::NotAReport(e) => write!(f, "record: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for LineError {}
+
+/// Why a record file's bytes are not its text.
+#[derive(Debug)]
+pub enum TextError {
+    /// Not UTF-8 (after decompression).
+    NotUtf8(std::string::FromUtf8Error),
+    /// Gzip that does not decompress.
+    BrokenGzip(std::io::Error),
+    /// Gzip that decompresses to more than [`MAX_RECORD_BYTES`].
+    TooLarge,
+}
+
+impl fmt::Display for TextError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TextError::NotUtf8(e) => write!(f, "not UTF-8: {e}"),
+            TextError::BrokenGzip(e) => write!(f, "broken gzip: {e}"),
+            TextError::TooLarge => write!(f, "decompresses to more than {MAX_RECORD_BYTES} bytes"),
+        }
+    }
+}
+
+impl std::error::Error for TextError {}
+
 impl Record {
-    /// A line's record; `key` names its key field. The error says what is wrong, without
-    /// the file and line (the caller adds them).
-    pub fn parse(line: &str, key: &str) -> Result<Record, String> {
-        let value: Value = serde_json::from_str(line)
-            .map_err(|e| format!("truncated or malformed record: {e}"))?;
+    /// A line's record; `key` names its key field.
+    pub fn parse(line: &str, key: &str) -> Result<Record, LineError> {
+        let value: Value = serde_json::from_str(line).map_err(LineError::Malformed)?;
         let Value::Object(fields) = value else {
-            return Err("a record must be a JSON object".to_string());
+            return Err(LineError::NotAnObject);
         };
         Record::from_fields(fields, key)
     }
 
     /// A record from a line's fields.
-    pub fn from_fields(fields: Map<String, Value>, key: &str) -> Result<Record, String> {
+    pub fn from_fields(fields: Map<String, Value>, key: &str) -> Result<Record, LineError> {
         let k = fields
             .get(key)
             .and_then(Value::as_u64)
-            .ok_or_else(|| format!("no `{key}` (an unsigned integer)"))?;
+            .ok_or_else(|| LineError::NoKey(key.to_string()))?;
         let mut report = fields.clone();
         report.remove(key);
         for f in YARDSTICK_FIELDS {
             report.remove(f);
         }
         let report: RunReport =
-            serde_json::from_value(Value::Object(report)).map_err(|e| format!("record: {e}"))?;
+            serde_json::from_value(Value::Object(report)).map_err(LineError::NotAReport)?;
         Ok(Record {
             key: k,
             planner: report.setup.planner.clone(),
@@ -195,21 +243,19 @@ pub fn is_gzip(bytes: &[u8]) -> bool {
 }
 
 /// A record file's text: gunzipped if it is gzip (at most [`MAX_RECORD_BYTES`]), UTF-8.
-pub fn text(bytes: &[u8]) -> Result<String, String> {
+pub fn text(bytes: &[u8]) -> Result<String, TextError> {
     if !is_gzip(bytes) {
-        return String::from_utf8(bytes.to_vec()).map_err(|e| format!("not UTF-8: {e}"));
+        return String::from_utf8(bytes.to_vec()).map_err(TextError::NotUtf8);
     }
     let mut out = Vec::new();
     flate2::read::GzDecoder::new(bytes)
         .take(MAX_RECORD_BYTES + 1)
         .read_to_end(&mut out)
-        .map_err(|e| format!("broken gzip: {e}"))?;
+        .map_err(TextError::BrokenGzip)?;
     if out.len() as u64 > MAX_RECORD_BYTES {
-        return Err(format!(
-            "decompresses to more than {MAX_RECORD_BYTES} bytes"
-        ));
+        return Err(TextError::TooLarge);
     }
-    String::from_utf8(out).map_err(|e| format!("not UTF-8: {e}"))
+    String::from_utf8(out).map_err(TextError::NotUtf8)
 }
 
 /// Text gzipped, the same bytes for the same text (no time stamp, no file name).

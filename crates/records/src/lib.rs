@@ -41,8 +41,8 @@ mod shard;
 mod summary;
 
 pub use format::{
-    FORMAT, Header, Keys, MAX_RECORD_BYTES, Record, TIMING_FIELDS, YARDSTICK_FIELDS, gzip, is_gzip,
-    outcome_fields, text,
+    FORMAT, Header, Keys, LineError, MAX_RECORD_BYTES, Record, TIMING_FIELDS, TextError,
+    YARDSTICK_FIELDS, gzip, is_gzip, outcome_fields, text,
 };
 pub use merge::{RecordError, Records, merge, merge_all};
 pub use setup::BenchSetup;

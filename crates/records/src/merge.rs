@@ -104,7 +104,8 @@ fn read(name: &str, text: &str) -> Result<File, RecordError> {
     let mut runs = Vec::new();
     let mut seen: HashMap<(String, u64), usize> = HashMap::new();
     for (n, line) in lines {
-        let r = Record::parse(line, &header.key).map_err(|e| error(name, Some(n), e))?;
+        let r =
+            Record::parse(line, &header.key).map_err(|e| error(name, Some(n), e.to_string()))?;
         let at = |m: String| error(name, Some(n), m);
         if !header.planners.contains(&r.planner) {
             return Err(at(format!(
