@@ -57,7 +57,8 @@ impl Runner {
                 c.forecast.name().to_string(),
                 c.safety.to_string(),
             ),
-            Runner::Reference => ("spacetime".into(), "oracle".into(), "-".into()),
+            // It knows the future and plans once: no predictor, no safety mode.
+            Runner::Reference => ("spacetime".into(), "n/a".into(), "n/a".into()),
         }
     }
 

@@ -366,14 +366,15 @@ pub fn markdown(set: &RecordSet) -> Result<String, TaskError> {
             .find(|(name, _)| *name == setup.benchmark)
             .map_or(0, |(_, a)| a.len());
         let reports: Vec<&RunReport> = get(set, &setup)?.runs.iter().map(|r| &r.report).collect();
+        // The predictor as the runs report it: none for the space-time reference.
+        let predictor = reports.first().map_or_else(
+            || setup.predictor.clone(),
+            |r| ppide_records::or_na(r.setup.predictor.as_deref()),
+        );
         let _ = writeln!(
             out,
             "{}",
-            Row::of(attempted, &reports).markdown(
-                &setup.benchmark,
-                &setup.planner,
-                &setup.predictor
-            )
+            Row::of(attempted, &reports).markdown(&setup.benchmark, &setup.planner, &predictor)
         );
     }
     let _ = writeln!(

@@ -14,6 +14,15 @@
 //!   than [`SUBSTEP_MOVE`], and each sub-step's relative path is taken as straight. The true
 //!   relative path stays within that distance of the straight one, so a miss or a graze closer
 //!   than [`SUBSTEP_MOVE`] may be judged either way, and nothing deeper is missed.
+//!
+//! One known limit of the point robot's exact test: it judges each straight chord alone, so a
+//! crossing of a segment whose instant falls exactly on a chord's end (a sample of the motion,
+//! a round boundary or a sub-step, with the robot's position in the obstacle's frame exactly on
+//! the segment) is two touches, and a touch is not a collision. Found by a hand-made test (a
+//! wall falling across a robot that reaches it exactly at a round boundary); it takes an exact
+//! coincidence of floats (the crossing instant landing on a sample to the last bit), and
+//! nothing counts how often it happens in runs. The disc robot (radius > 0) has no such case:
+//! its test is a distance.
 
 use crate::timed::TimedPath;
 use ppide_motion::MovingObstacle;
