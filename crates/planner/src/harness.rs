@@ -181,7 +181,7 @@ pub struct RoundClock {
     pub t: f64,
     /// Where the robot is then.
     pub pos: DVec2,
-    /// Whether the robot has reached the goal.
+    /// Whether the robot has reached the goal (from the start when the start is the goal).
     pub reached: bool,
     round: f64,
     time_limit: f64,
@@ -195,7 +195,7 @@ impl RoundClock {
             index: 0,
             t: 0.0,
             pos: problem.start,
-            reached: false,
+            reached: problem.start == problem.goal,
             round: problem.round,
             time_limit: problem.time_limit,
             goal: problem.goal,
@@ -241,7 +241,6 @@ pub fn run_with(
     };
     let mut rounds = Vec::new();
     let mut clock = RoundClock::new(problem);
-    clock.reached = tally.report.result.reached;
     while clock.running() {
         let (index, t, pos) = (clock.index, clock.t, clock.pos);
         tally.report.result.rounds += 1;
@@ -298,11 +297,13 @@ pub fn judge_plan(problem: &DynamicProblem, plan: &TimedPath) -> PlanVerdict {
         if let Some(c) = judged.collisions.first() {
             return PlanVerdict::Collision(*c);
         }
-        if clock.advance(&motion).is_some() {
-            return PlanVerdict::Clear;
-        }
+        clock.advance(&motion);
     }
-    PlanVerdict::Late
+    if clock.reached {
+        PlanVerdict::Clear
+    } else {
+        PlanVerdict::Late
+    }
 }
 
 fn trace_round(

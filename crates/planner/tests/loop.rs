@@ -12,6 +12,10 @@ fn grid_astar(forecast: Forecast) -> SimConfig {
     SimConfig::with_planner(Arc::new(GridAstar::default()), "astar", forecast)
 }
 
+fn v(x: f64, y: f64) -> ppide_geometry::DVec2 {
+    ppide_geometry::DVec2::new(x, y)
+}
+
 fn scene(json: &str) -> ppide_scene::DynamicProblem {
     Scenario::from_json(json)
         .unwrap()
@@ -221,4 +225,13 @@ fn a_plan_is_judged_round_by_round_as_the_harness_executes_it() {
     assert_eq!(judge_plan(&p, &straight(8.0)), PlanVerdict::Clear);
     // Leaving after the time limit, it is late.
     assert_eq!(judge_plan(&p, &straight(31.0)), PlanVerdict::Late);
+    // Starting on the goal, it has arrived before any round, as in the harness: the wall that
+    // will cross the start later does not count.
+    let mut at_goal = p.clone();
+    at_goal.start = v(20.0, 50.0);
+    at_goal.goal = at_goal.start;
+    let stay = TimedPath::wait(at_goal.start, 0.0, 30.0);
+    assert_eq!(judge_plan(&at_goal, &stay), PlanVerdict::Clear);
+    let (r, _) = run(&at_goal, &SimConfig::ppide(Forecast::Oracle), false);
+    assert_eq!((r.result.reached, r.result.rounds), (true, 0));
 }
