@@ -26,6 +26,11 @@ pub const FULL_BEGIN: &str =
     "<!-- full section: begin (AR, RBF, BP, tuning; rewritten by `cargo xtask coverage` only) -->";
 /// Marks its end.
 pub const FULL_END: &str = "<!-- full section: end -->";
+/// The full section, between the two markers.
+pub const FULL_SECTION: crate::FullSection = crate::FullSection {
+    begin: FULL_BEGIN,
+    end: FULL_END,
+};
 
 /// The reported scenes: the first 100 of Table 3's seeds (1..=500).
 pub const REPORTED_SEEDS: Range<u64> = 1..101;
@@ -429,20 +434,7 @@ fn pooling(data: &[(&'static str, Vec<Recording>)], progress: &dyn Fn(&str)) -> 
     out
 }
 
-/// The whole file, given the full section's text.
-pub fn assemble(fast: &str, full: &str) -> String {
-    format!("{fast}\n{FULL_BEGIN}\n\n{}\n{FULL_END}\n", full.trim_end())
-}
-
-/// The full section of an existing file (empty if it has none).
-pub fn full_section(file: &str) -> String {
-    match (file.find(FULL_BEGIN), file.find(FULL_END)) {
-        (Some(a), Some(b)) if a < b => file[a + FULL_BEGIN.len()..b].trim().to_string() + "\n",
-        _ => String::new(),
-    }
-}
-
 /// The file as the check expects it: a fresh fast section before the file's own full one.
 pub fn markdown_keeping_full(data: &[(&'static str, Vec<Recording>)], current: &str) -> String {
-    assemble(&fast_markdown(data), &full_section(current))
+    FULL_SECTION.assemble(&fast_markdown(data), &FULL_SECTION.of(current))
 }

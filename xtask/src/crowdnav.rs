@@ -33,6 +33,11 @@ pub const HUMANS: usize = ppide_crowd::DEFAULT_HUMANS;
 pub const FULL_BEGIN: &str = "<!-- full table: begin (rewritten by `cargo xtask crowdnav` only; wall times are measured) -->";
 /// Marks its end.
 pub const FULL_END: &str = "<!-- full table: end -->";
+/// The full section, between the two markers.
+pub const FULL_SECTION: crate::FullSection = crate::FullSection {
+    begin: FULL_BEGIN,
+    end: FULL_END,
+};
 
 /// CrowdNav's published rows for the invisible robot: (method, success, collision, time to
 /// goal / s), as published (Chen et al., ICRA 2019), never computed here.
@@ -359,17 +364,4 @@ fn load() -> String {
         .ok()
         .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" / "))
         .unwrap_or_else(|| "unknown".into())
-}
-
-/// The whole file, given the full section's text.
-pub fn assemble(fast: &str, full: &str) -> String {
-    format!("{fast}\n{FULL_BEGIN}\n\n{}\n{FULL_END}\n", full.trim_end())
-}
-
-/// The full section of an existing file (empty if it has none).
-pub fn full_section(file: &str) -> String {
-    match (file.find(FULL_BEGIN), file.find(FULL_END)) {
-        (Some(a), Some(b)) if a < b => file[a + FULL_BEGIN.len()..b].trim().to_string() + "\n",
-        _ => String::new(),
-    }
 }

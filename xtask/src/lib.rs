@@ -32,6 +32,42 @@ pub fn workspace_root() -> std::path::PathBuf {
         .to_path_buf()
 }
 
+/// The two markers around a document's full section: the part a check keeps (or builds from
+/// records) while it regenerates the fast part before it.
+#[derive(Debug, Clone, Copy)]
+pub struct FullSection {
+    /// Marks the start.
+    pub begin: &'static str,
+    /// Marks the end.
+    pub end: &'static str,
+}
+
+impl FullSection {
+    /// The whole file: the fast part, then the full section's text between the markers.
+    pub fn assemble(&self, fast: &str, full: &str) -> String {
+        format!(
+            "{fast}\n{}\n\n{}\n{}\n",
+            self.begin,
+            full.trim_end(),
+            self.end
+        )
+    }
+
+    /// The full section of an existing file (empty if it has none).
+    pub fn of(&self, file: &str) -> String {
+        match (file.find(self.begin), file.find(self.end)) {
+            (Some(a), Some(b)) if a < b => file[a + self.begin.len()..b].trim().to_string() + "\n",
+            _ => String::new(),
+        }
+    }
+}
+
+/// docs/tables.md's full section, built from the committed records.
+pub const TABLES_FULL: FullSection = FullSection {
+    begin: FULL_BEGIN,
+    end: FULL_END,
+};
+
 /// Marks the start of the full section, built from the committed records.
 pub const FULL_BEGIN: &str = "<!-- full tables: begin (built from the records in data/records/tables/ by `cargo xtask tables`; checked against them) -->";
 /// Marks its end.
@@ -70,19 +106,6 @@ pub fn quick_markdown() -> String {
     out
 }
 
-/// The whole file, given the full section's text.
-pub fn assemble(quick: &str, full: &str) -> String {
-    format!("{quick}\n{FULL_BEGIN}\n\n{}\n{FULL_END}\n", full.trim_end())
-}
-
-/// The full section of an existing file (empty if it has none).
-pub fn full_section(file: &str) -> String {
-    match (file.find(FULL_BEGIN), file.find(FULL_END)) {
-        (Some(a), Some(b)) if a < b => file[a + FULL_BEGIN.len()..b].trim().to_string() + "\n",
-        _ => String::new(),
-    }
-}
-
 /// The committed records of the full section and their scale, exactly the batches it needs.
 pub fn committed_records(
     root: &std::path::Path,
@@ -110,7 +133,7 @@ pub fn tables_files(
     let (full, full_files) = table3::full_markdown(set, scale)?;
     let mut files = quick_files();
     files.extend(full_files);
-    Ok((assemble(&quick_markdown(), &full), files))
+    Ok((TABLES_FULL.assemble(&quick_markdown(), &full), files))
 }
 
 /// Writes generated files under the workspace root, naming each on stderr; the first failure

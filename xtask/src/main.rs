@@ -598,7 +598,7 @@ fn crowdnav(episodes: u64, (check, quick): (bool, bool)) -> ExitCode {
     let root = xtask::workspace_root();
     let current = std::fs::read_to_string(root.join(cn::CROWDNAV_PATH)).unwrap_or_default();
     let full = if quick {
-        cn::full_section(&current)
+        cn::FULL_SECTION.of(&current)
     } else {
         let clock = std::time::Instant::now();
         let full = cn::full_markdown(episodes, &|msg| eprintln!("xtask: {msg}"));
@@ -608,7 +608,7 @@ fn crowdnav(episodes: u64, (check, quick): (bool, bool)) -> ExitCode {
         );
         full
     };
-    let fresh = cn::assemble(&cn::fast_markdown(), &full);
+    let fresh = cn::FULL_SECTION.assemble(&cn::fast_markdown(), &full);
     if check {
         if !xtask::fresh::same_at_printed_precision(&current, &fresh) {
             eprintln!(
@@ -643,7 +643,7 @@ fn coverage((check, quick): (bool, bool)) -> ExitCode {
             "xtask: coverage took {:.0} s",
             clock.elapsed().as_secs_f64()
         );
-        cov::assemble(&cov::fast_markdown(&data), &full)
+        cov::FULL_SECTION.assemble(&cov::fast_markdown(&data), &full)
     };
     if check {
         if !xtask::fresh::same_at_printed_precision(&current, &fresh) {

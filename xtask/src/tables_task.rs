@@ -202,7 +202,7 @@ fn check_tables(
         .map(|(f, _)| f.clone())
         .collect();
     if !crate::fresh::same_at_printed_precision(&current, &text)
-        || crate::full_section(&current) != crate::full_section(&text)
+        || crate::TABLES_FULL.of(&current) != crate::TABLES_FULL.of(&text)
     {
         stale.insert(0, crate::TABLES_PATH.to_string());
     }

@@ -16,7 +16,7 @@ fn docs_coverage_md_is_up_to_date() {
         cov::COVERAGE_PATH
     );
     assert!(
-        !cov::full_section(&current).trim().is_empty(),
+        !cov::FULL_SECTION.of(&current).trim().is_empty(),
         "{} lacks its full section: run `cargo xtask coverage`",
         cov::COVERAGE_PATH
     );

@@ -15,8 +15,8 @@ fn docs_tables_md_is_what_the_code_and_the_records_give() {
         xtask::TABLES_PATH
     );
     assert_eq!(
-        xtask::full_section(&current),
-        xtask::full_section(&fresh),
+        xtask::TABLES_FULL.of(&current),
+        xtask::TABLES_FULL.of(&fresh),
         "the full section of {} is not what the records give: run `cargo xtask tables --quick`",
         xtask::TABLES_PATH
     );
