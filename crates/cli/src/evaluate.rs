@@ -3,10 +3,10 @@
 //! recordings or generated scenes (docs/coverage.md).
 
 use crate::Failure;
-use crate::predict::{framing_parser, parse_predictor};
+use crate::predict::{NetworkArgs, parse_predictor};
 use clap::{Args, ValueEnum};
 use ppide_pedestrians::{BENCHMARKS, Input, MAX_BYTES, Method, Protocol, Recording, STANDARD};
-use ppide_predict::{Framing, PredictorKind, Settings};
+use ppide_predict::PredictorKind;
 use serde::Serialize;
 use std::io::Read;
 use std::path::PathBuf;
@@ -42,16 +42,8 @@ pub struct EvaluateArgs {
     /// data/eth-ucy) instead of the built-in copies.
     #[arg(long, value_name = "DIR", requires = "benchmark")]
     data: Option<PathBuf>,
-    /// Network framing (bp, rbf): window (input: the last W values) or time (input: the round
-    /// number); default: time.
-    #[arg(long, value_parser = framing_parser())]
-    framing: Option<Framing>,
-    /// Window length for --framing window.
-    #[arg(long, default_value_t = ppide_predict::DEFAULT_WINDOW)]
-    window: usize,
-    /// Seed of the BP network's initial weights.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
+    #[command(flatten)]
+    network: NetworkArgs,
     /// Predict the steps between frames instead of the positions, and sum them.
     #[arg(long)]
     increments: bool,
@@ -311,12 +303,7 @@ fn evaluate_sources(
         .map_err(|e| Failure::input(format!("{}: {e}", shown.join(", "))))?;
     let method = Method {
         kind: args.predictor,
-        settings: Settings {
-            framing: args.framing.unwrap_or(ppide_predict::DEFAULT_FRAMING),
-            window: args.window,
-            seed: args.seed,
-            ..Settings::default()
-        },
+        settings: args.network.settings(),
         input: if args.increments {
             Input::Increments
         } else {

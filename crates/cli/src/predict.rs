@@ -34,16 +34,35 @@ pub struct PredictArgs {
     /// How many values to predict.
     #[arg(long, default_value_t = 1)]
     steps: usize,
+    #[command(flatten)]
+    network: NetworkArgs,
+}
+
+/// The networks' options (bp, rbf), the same for `ppide predict` and `ppide evaluate`.
+#[derive(Args)]
+pub struct NetworkArgs {
     /// Network framing (bp, rbf): window (input: the last W values) or time (input: the round
     /// number); default: time.
     #[arg(long, value_parser = framing_parser())]
-    framing: Option<Framing>,
+    pub framing: Option<Framing>,
     /// Window length for --framing window.
     #[arg(long, default_value_t = ppide_predict::DEFAULT_WINDOW)]
-    window: usize,
+    pub window: usize,
     /// Seed of the BP network's initial weights.
     #[arg(long, default_value_t = 1)]
-    seed: u64,
+    pub seed: u64,
+}
+
+impl NetworkArgs {
+    /// The predictor settings they give (the AR order at its default).
+    pub fn settings(&self) -> Settings {
+        Settings {
+            framing: self.framing.unwrap_or(ppide_predict::DEFAULT_FRAMING),
+            window: self.window,
+            seed: self.seed,
+            ..Settings::default()
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -64,12 +83,7 @@ pub fn predict(args: &PredictArgs) -> Result<(), Failure> {
                 .map_err(|_| Failure::input(format!("history[{i}]: `{s}` is not a number")))
         })
         .collect::<Result<_, _>>()?;
-    let settings = Settings {
-        framing: args.framing.unwrap_or(ppide_predict::DEFAULT_FRAMING),
-        window: args.window,
-        seed: args.seed,
-        ..Settings::default()
-    };
+    let settings = args.network.settings();
     let kind = args.predictor;
     let predictions = kind
         .build(&settings)
