@@ -5,7 +5,7 @@
 //! stopped again.
 
 use crate::records::{ShardJob, plan, ppide_binary};
-use crate::{TaskError, at};
+use crate::{TaskError, at, spawn};
 use ppide_records::{BenchSetup, merge, outcome_fields};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -63,7 +63,7 @@ impl Drop for Daemons {
 }
 
 fn run(cmd: &mut Command, what: &str) -> Result<String, TaskError> {
-    let out = cmd.output().map_err(at(&what))?;
+    let out = cmd.output().map_err(spawn(what))?;
     if !out.status.success() {
         return Err(format!(
             "{what} failed: {}{}",
@@ -135,7 +135,7 @@ fn start(work: &Path, conf: &Path) -> Result<Daemons, TaskError> {
             .stderr(log)
             .stdin(Stdio::null())
             .spawn()
-            .map_err(at(&bin))?;
+            .map_err(spawn(&bin))?;
         daemons.children.push(child);
     }
     let clock = Instant::now();
@@ -186,8 +186,8 @@ fn compare(jobs: &[ShardJob], single: &Path) -> Result<usize, TaskError> {
         .iter()
         .map(|j| read(&j.out))
         .collect::<Result<Vec<_>, _>>()?;
-    let merged = merge(&shards).map_err(|e| e.to_string())?;
-    let whole = merge(&[read(single)?]).map_err(|e| e.to_string())?;
+    let merged = merge(&shards)?;
+    let whole = merge(&[read(single)?])?;
     if merged.runs.len() != whole.runs.len() {
         return Err(format!(
             "{} runs merged, {} in the single run",

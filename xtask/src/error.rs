@@ -70,15 +70,6 @@ impl From<ppide_records::RecordError> for TaskError {
     }
 }
 
-impl From<crate::docs::DocsError> for TaskError {
-    fn from(e: crate::docs::DocsError) -> TaskError {
-        TaskError::At {
-            what: e.what.clone(),
-            source: Box::new(e.source),
-        }
-    }
-}
-
 impl From<&str> for TaskError {
     fn from(message: &str) -> TaskError {
         TaskError::Found(message.to_string())

@@ -2,7 +2,7 @@
 //! `ppide bench`, gathering shards from a directory, and verifying them by rerunning runs.
 
 use crate::table3::Scale;
-use crate::{TaskError, at};
+use crate::{TaskError, at, spawn};
 use ppide_records::{BenchSetup, Records, merge_all};
 use std::path::{Path, PathBuf};
 
@@ -43,7 +43,7 @@ impl RecordSet {
             let text = ppide_records::text(&bytes).map_err(at(f.display()))?;
             texts.push((f.display().to_string(), text));
         }
-        let batches = merge_all(&texts).map_err(|e| e.to_string())?;
+        let batches = merge_all(&texts)?;
         Ok(RecordSet { batches })
     }
 
@@ -243,7 +243,7 @@ pub fn ppide_binary(root: &Path) -> Result<PathBuf, TaskError> {
         .args(&args)
         .current_dir(root)
         .status()
-        .map_err(at("cargo"))?;
+        .map_err(spawn("cargo"))?;
     if !status.success() {
         return Err(format!("cargo {} failed", args.join(" ")).into());
     }
@@ -276,7 +276,7 @@ pub fn run_missing(
         let out = std::process::Command::new(bin)
             .args(&job.args)
             .output()
-            .map_err(at(bin.display()))?;
+            .map_err(spawn(bin.display()))?;
         if !out.status.success() {
             return Err(format!(
                 "ppide {} failed: {}",

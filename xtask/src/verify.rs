@@ -2,7 +2,7 @@
 //! committed records, rerun alone, must reproduce their records in every outcome field.
 
 use crate::records::RecordSet;
-use crate::{TaskError, at};
+use crate::{TaskError, at, spawn};
 use ppide_records::{BenchSetup, Record, Records, outcome_fields};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -60,7 +60,7 @@ pub fn rerun(bin: &Path, batch: &Records, run: &Record) -> Result<(), TaskError>
     let out = std::process::Command::new(bin)
         .args(&args)
         .output()
-        .map_err(at(bin.display()))?;
+        .map_err(spawn(bin.display()))?;
     if !out.status.success() {
         return Err(format!(
             "ppide {} failed: {}",

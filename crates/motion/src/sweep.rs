@@ -183,7 +183,8 @@ impl<'a> Sweep<'a> {
     }
 }
 
-/// Whether the point robot, moving straight from `a` at time `t0` to `b` at `t1`, hits `o`:
+/// Whether the point robot, moving straight from `a` at time `t0` to `b` at `t1` (an end
+/// before the start is the start: the robot stands at `a` at `t0`), hits `o`:
 /// its centre strictly inside a polygon or crossing a segment, decided with exact predicates
 /// on each chord of the sweep (sub-steps of [`SUBSTEP_MOVE`]; exact on uniform pieces).
 /// Returns the time of the first sub-step that hits.

@@ -6,7 +6,9 @@ use crate::{Controller, Decision, TimedPath, median, optimum_ratio};
 use ppide_geometry::{DVec2, Obstacle};
 use ppide_motion::Pose;
 use ppide_scene::DynamicProblem;
-use ppide_trace::{RunOutcome, RunReport, RunResult, RunTimings, Trace, TraceRound, Violation};
+use ppide_trace::{
+    RunOutcome, RunReport, RunResult, RunSetup, RunTimings, Trace, TraceRound, Violation,
+};
 
 fn arr(p: DVec2) -> [f64; 2] {
     [p.x, p.y]
@@ -82,8 +84,13 @@ pub fn check_contract(
 
 fn empty_report(problem: &DynamicProblem, c: &dyn Controller) -> RunReport {
     let at_goal = problem.start == problem.goal;
+    // The report says what was judged: the problem's radius, whatever the controller says.
+    let setup = RunSetup {
+        radius: problem.radius,
+        ..c.setup(problem)
+    };
     RunReport {
-        setup: c.setup(problem),
+        setup,
         result: RunResult {
             reached: at_goal,
             outcome: if at_goal {

@@ -6,8 +6,10 @@
 //! predicts its poses over a horizon of at least two rounds ([`Forecast`]), plans from where it
 //! stands to the goal against the regions the obstacles are predicted to occupy, grown by the
 //! robot's radius plus a margin (configuration space), and then moves ([`Safety`]): along the
-//! plan at v0 (the paper's `snapshot`, and `swept`), or, in `timed` mode (the default), on the
-//! best of many timed candidate motions (follow the plan, slower, stop and wait, wait, evasive
+//! plan at v0 (the paper's `snapshot`, and `swept`); in `receding` mode (the default) along a
+//! trajectory planned in space-time over the next seconds among the predictions and checked,
+//! falling back to the `timed` choice; or, in `timed` mode, on the best of many timed
+//! candidate motions (follow the plan, slower, stop and wait, wait, evasive
 //! moves, back the way it came) checked against every obstacle's predicted trajectory at every
 //! instant of the horizon. The judge ([`judge`]) checks the motion actually executed against
 //! the true obstacles.

@@ -105,7 +105,7 @@ impl Controller for Reference {
 /// One reference run through the harness.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ReferenceRun {
-    /// The harness's report (planner "spacetime", predictor "oracle").
+    /// The harness's report (planner "spacetime"; no predictor, safety mode or noise).
     pub report: RunReport,
     /// The planned arrival time, s, when there is a collision-free trajectory (then equal to
     /// the report's `travel_time`).
