@@ -364,6 +364,7 @@ fn simulate_a_generated_dynamic_scene_with_a_trace() {
         "min_clearance",
         "round_micros_median",
         "round_micros_max",
+        "round_micros_p99",
     ] {
         assert!(!r[key].is_null(), "{key} missing in {r}");
     }
@@ -384,6 +385,7 @@ fn simulate_a_generated_dynamic_scene_with_a_trace() {
         "plan_micros_median",
         "round_micros_median",
         "round_micros_max",
+        "round_micros_p99",
         "predict_micros",
     ] {
         a[k] = serde_json::Value::Null;
@@ -1254,4 +1256,56 @@ fn every_printed_field_is_documented() {
         .to_string();
     let words: Vec<&str> = header.split_whitespace().collect();
     assert_eq!(words, documented_columns("ppide (table)", &rows));
+}
+
+#[test]
+fn bench_in_guarded_mode_says_what_the_guarantee_cost_and_a_bad_bound_is_named() {
+    let args = [
+        "bench",
+        "--sims",
+        "2",
+        "--obstacles",
+        "4",
+        "--vertices",
+        "14",
+    ];
+    let o = ppide(
+        &[&args[..], &["--predictor", "cv", "--safety", "guarded"]].concat(),
+        None,
+    );
+    assert_eq!(o.status.code(), Some(0), "stderr: {}", stderr(&o));
+    let out = stdout(&o);
+    let guard = out.lines().find(|l| l.starts_with("ppide: ")).unwrap_or("");
+    assert!(
+        guard.contains("rounds with no motion out of the reachable sets"),
+        "{out}"
+    );
+    assert!(
+        guard.ends_with(" 0 (round, obstacle) breaches of the declared bound"),
+        "{out}"
+    );
+    // Under a bound below the scenes' 1.5 m/s, the breaches are counted, whatever the mode.
+    let o = ppide(
+        &[
+            &args[..],
+            &["--predictor", "cv", "--obstacle-speed-bound", "0.5"],
+        ]
+        .concat(),
+        None,
+    );
+    let out = stdout(&o);
+    assert!(!out.contains(" 0 (round, obstacle) breaches"), "{out}");
+    for bad in ["-1", "1e6", "nan"] {
+        let o = ppide(
+            &[&args[..], &["--obstacle-speed-bound", bad]].concat(),
+            None,
+        );
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        let err = stderr(&o);
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.starts_with("error: obstacle-speed-bound: must be a number from 0 to 200 m/s"),
+            "{err}"
+        );
+    }
 }

@@ -82,6 +82,40 @@ fn coverage_on_generated_scenes_names_them_and_takes_the_leads_asked_for() {
 }
 
 #[test]
+fn a_lead_with_nothing_scored_reports_null_not_zero() {
+    // A scene runs 40 rounds: a prediction 40 rounds ahead or more never meets its truth.
+    let o = ppide(
+        &[
+            "evaluate",
+            "--coverage",
+            "--predictor",
+            "cv",
+            "--scenes",
+            "1",
+            "--obstacles",
+            "4",
+            "--vertices",
+            "14",
+            "--leads",
+            "41",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&stdout(&o));
+    let leads = v["leads"].as_array().unwrap();
+    assert_eq!(leads.len(), 41);
+    let last = &leads[40];
+    assert_eq!(last["scored"], 0);
+    assert!(
+        last["coverage"].is_null() && last["mean_radius"].is_null(),
+        "{last}"
+    );
+    let first = &leads[0];
+    assert!(first["coverage"].as_f64().is_some() && first["mean_radius"].as_f64().is_some());
+}
+
+#[test]
 fn bad_coverage_input_is_one_error_line_and_exit_code_2() {
     let expect = |args: &[&str], message: &str| {
         let mut all = vec!["evaluate", "--coverage", "--predictor", "cv"];

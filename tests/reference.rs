@@ -73,6 +73,7 @@ fn simulate_spacetime_reaches_without_collision_and_traces_its_motion() {
         "plan_micros_median",
         "round_micros_median",
         "round_micros_max",
+        "round_micros_p99",
     ] {
         a[k] = serde_json::Value::Null;
         b[k] = serde_json::Value::Null;

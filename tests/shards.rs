@@ -123,6 +123,12 @@ fn every_run_is_the_same_whichever_shard_computes_it() {
     );
 }
 
+/// Set to 1 to skip the GNU parallel test where parallel cannot be installed; the test then
+/// says on stderr that it skipped. Without it a missing parallel fails the test, so that no
+/// run (CI's included: .ci/run installs parallel before `cargo test --workspace`) passes it
+/// unseen.
+const SKIP_PARALLEL: &str = "PPIDE_SKIP_PARALLEL";
+
 #[test]
 fn four_shards_through_gnu_parallel_merge_to_the_single_run() {
     let has_parallel = std::process::Command::new("parallel")
@@ -130,12 +136,13 @@ fn four_shards_through_gnu_parallel_merge_to_the_single_run() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !has_parallel {
-        // CI installs GNU parallel (.ci/run) and sets CI, so there this cannot pass unseen.
+        let skip = std::env::var_os(SKIP_PARALLEL).is_some_and(|v| v == "1");
         assert!(
-            std::env::var_os("CI").is_none(),
-            "GNU parallel is not installed (apt-get install parallel)"
+            skip,
+            "GNU parallel is not installed: `apt-get install parallel`, or set {SKIP_PARALLEL}=1 \
+             to skip this test"
         );
-        eprintln!("note: GNU parallel is not installed; skipped (CI runs it)");
+        eprintln!("note: SKIPPED: GNU parallel is not installed and {SKIP_PARALLEL}=1");
         return;
     }
     let dir = TempDir::new("parallel");

@@ -22,7 +22,8 @@
 
 use ppide_astar::GridAstar;
 use ppide_geometry::{DVec2, World, path_length};
-use ppide_planner::{Forecast, RunOutcome, RunReport, Safety, SimConfig, Trace};
+use ppide_planner::{Forecast, Safety, SimConfig};
+use ppide_sim::{RunOutcome, RunReport, Trace};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::{DynamicProblem, Problem, Scenario};
 use ppide_search::{PaperSearch, Planner, Visgraph, shortcut};
@@ -293,6 +294,7 @@ fn check_report(report: &RunReport, name: &str) {
         ("plan_micros_median", report.timings.plan_micros_median),
         ("round_micros_median", report.timings.round_micros_median),
         ("round_micros_max", report.timings.round_micros_max),
+        ("round_micros_p99", report.timings.round_micros_p99),
     ] {
         assert!(x.is_none_or(f64::is_finite), "{name}: {field} {x:?}");
     }
@@ -357,7 +359,7 @@ fn reference(problem: &DynamicProblem) {
 /// Fails on a `null` anywhere but in the fields that are optional (checked on the values by
 /// [`check_report`] and [`simulate`]), which is how serde_json writes NaN and infinity.
 fn assert_finite(value: &Value, what: &str) {
-    const OPTIONAL: [&str; 8] = [
+    const OPTIONAL: [&str; 9] = [
         "optimum_ratio",
         "regions",
         "min_clearance",
@@ -365,6 +367,7 @@ fn assert_finite(value: &Value, what: &str) {
         "plan_micros_median",
         "round_micros_median",
         "round_micros_max",
+        "round_micros_p99",
         "predicted_poses",
     ];
     fn walk(v: &Value, key: &str, at: &mut Vec<String>, what: &str) {

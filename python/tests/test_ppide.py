@@ -25,6 +25,7 @@ TIMES = {
     "plan_micros_median",
     "round_micros_median",
     "round_micros_max",
+    "round_micros_p99",
     "predict_micros",
     "micros_per_window",
 }
@@ -123,6 +124,20 @@ def test_simulate_takes_every_round_planner(ppide_binary, planner):
     assert code == 0, err
     got = ppide.simulate(scene, planner=planner, predictor="ar")
     assert without_times(got) == without_times(json.loads(lines[0]))
+
+
+def test_simulate_takes_the_guarded_mode_and_an_obstacle_speed_bound(ppide_binary):
+    scene = generated(
+        ppide_binary, "--obstacles", "4", "--vertices", "14", "--seed", "2", "--dynamic"
+    )
+    args = ["simulate", "-", "--safety", "guarded", "--obstacle-speed-bound", "0.5"]
+    code, lines, err = cli(ppide_binary, args + ["--predictor", "cv"], scene)
+    assert code == 0, err
+    got = ppide.simulate(scene, predictor="cv", safety="guarded", obstacle_speed_bound=0.5)
+    assert without_times(got) == without_times(json.loads(lines[0]))
+    assert got["safety"] == "guarded"
+    # The scene's obstacles move at up to 1.5 m/s: a bound of 0.5 is broken, and counted.
+    assert got["bound_violations"] > 0
 
 
 def test_evaluate_returns_what_ppide_evaluate_prints(ppide_binary):

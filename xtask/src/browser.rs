@@ -6,10 +6,10 @@
 //! end goes to target/browser-test/.
 
 use crate::{TaskError, at};
-use ppide_planner::Trace;
 use ppide_planner::{Forecast, SimConfig, run as simulate};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::Scenario;
+use ppide_sim::Trace;
 use std::path::Path;
 use std::process::Command;
 

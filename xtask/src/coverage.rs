@@ -5,8 +5,9 @@
 //! Two tiers, as docs/tables.md has: the fast section (the kinematic predictors: plain
 //! arithmetic) is what `cargo test` and `--check` regenerate and compare; the full section
 //! between its markers (AR, RBF, BP, the tuning grid, the pooling comparison; minutes in
-//! release) only `cargo xtask coverage` rewrites. Numbers are compared at their printed
-//! precision (`crate::fresh`), as the other generated documents are.
+//! release) only `cargo xtask coverage` rewrites, and the check reads back (`check`). Numbers
+//! are compared at their printed precision (`crate::fresh`), as the other generated documents
+//! are.
 
 use crate::{TaskError, at};
 use ppide_coverage::{
@@ -18,6 +19,12 @@ use ppide_predict::PredictorKind;
 use ppide_predict::conformal::{ConformalSettings, DEFAULT_GAMMA, Pooling, SCORE_WINDOW};
 use std::fmt::Write;
 use std::ops::Range;
+
+mod check;
+mod full;
+
+pub use check::{Cheap, cheap, problems as full_problems};
+pub use full::{Candidate, Full, PoolRow, Target, Worst, measure as measure_full, pool_rows};
 
 /// Where the results go, relative to the workspace root.
 pub const COVERAGE_PATH: &str = "docs/coverage.md";
@@ -91,13 +98,18 @@ fn scene_rows(seeds: &Range<u64>, kinds: &[PredictorKind], cfg: &Config) -> Vec<
             let coverage = scenes(seeds.clone(), n, v, kind, SCENE_LEADS, cfg)
                 .expect("Table 3's scenes generate and the defaults are valid");
             rows.push(Row {
-                data: format!("{n} obstacles"),
+                data: scene_label(n),
                 kind,
                 coverage,
             });
         }
     }
     rows
+}
+
+/// The data label of Table 3's scenes of `n` obstacles.
+fn scene_label(n: usize) -> String {
+    format!("{n} obstacles")
 }
 
 fn pedestrian_rows(
@@ -120,35 +132,110 @@ fn pedestrian_rows(
     rows
 }
 
-/// A table: one row per data set and predictor, one column per lead ("coverage % / mean
-/// radius m"), then the predictions scored per lead and the worst lead's gap.
-fn table(first: &str, rows: &[Row]) -> String {
-    let leads = rows.first().map_or(0, |r| r.coverage.leads.len());
-    let round = rows.first().map_or(1.0, |r| r.coverage.round);
-    let mut out = format!("| {first} | predictor |");
-    for k in 1..=leads {
-        let _ = write!(out, " {:.1} s |", k as f64 * round);
-    }
-    out.push_str(" scored at lead 1 | worst gap / points |\n|---|---|");
-    out.push_str(&"---|".repeat(leads + 2));
-    out.push('\n');
-    for r in rows {
-        let _ = write!(out, "| {} | {} |", r.data, r.kind);
-        for l in r.coverage.rows() {
-            let _ = write!(out, " {:.1} / {:.2} |", 100.0 * l.coverage, l.mean_radius);
+/// A table row as printed: the data set, the predictor, per lead its coverage (%) and mean
+/// radius (m), the predictions scored at lead 1 and the worst lead's gap (points). `None`:
+/// nothing scored, printed "n/a".
+#[derive(Debug, Clone, PartialEq)]
+pub struct Line {
+    /// The data set.
+    pub data: String,
+    /// The predictor.
+    pub kind: PredictorKind,
+    /// Per lead: coverage, %, and mean radius, m.
+    pub leads: Vec<(Option<f64>, Option<f64>)>,
+    /// Predictions scored at lead 1.
+    pub scored: u64,
+    /// The largest distance of a lead's coverage from 1 − α, points.
+    pub gap: Option<f64>,
+}
+
+impl Line {
+    fn of(r: &Row) -> Line {
+        Line {
+            data: r.data.clone(),
+            kind: r.kind,
+            leads: r
+                .coverage
+                .rows()
+                .iter()
+                .map(|l| (l.coverage.map(|c| 100.0 * c), l.mean_radius))
+                .collect(),
+            scored: r.coverage.leads.first().map_or(0, |t| t.scored),
+            gap: r.coverage.worst_gap(DEFAULT_ALPHA).map(|g| 100.0 * g),
         }
-        let scored = r.coverage.leads.first().map_or(0, |t| t.scored);
-        let _ = writeln!(
-            out,
-            " {scored} | {:.1} |",
-            100.0 * r.coverage.worst_gap(DEFAULT_ALPHA)
-        );
     }
-    out
+}
+
+/// A table of coverage per lead: its rows and its lead columns (how many, seconds a round).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LeadTable {
+    /// Seconds per round.
+    pub round: f64,
+    /// Lead columns.
+    pub leads: usize,
+    /// The rows.
+    pub lines: Vec<Line>,
+}
+
+impl LeadTable {
+    fn of(rows: &[Row]) -> LeadTable {
+        // Without rows there are no lead columns to head, so no round to state.
+        let (round, leads) = rows
+            .first()
+            .map_or((0.0, 0), |r| (r.coverage.round, r.coverage.leads.len()));
+        LeadTable {
+            round,
+            leads,
+            lines: rows.iter().map(Line::of).collect(),
+        }
+    }
+
+    /// The table: one row per data set and predictor, one column per lead ("coverage % /
+    /// mean radius m"), then the predictions scored at lead 1 and the worst lead's gap.
+    fn render(&self, first: &str) -> String {
+        let mut out = format!("| {first} | predictor |");
+        for k in 1..=self.leads {
+            let _ = write!(out, " {:.1} s |", k as f64 * self.round);
+        }
+        out.push_str(" scored at lead 1 | worst gap / points |\n|---|---|");
+        out.push_str(&"---|".repeat(self.leads + 2));
+        out.push('\n');
+        for l in &self.lines {
+            let _ = write!(out, "| {} | {} |", l.data, l.kind);
+            for &(c, r) in &l.leads {
+                let _ = write!(out, " {} / {} |", fixed(c, 1), fixed(r, 2));
+            }
+            let _ = writeln!(out, " {} | {} |", l.scored, fixed(l.gap, 1));
+        }
+        out
+    }
+}
+
+/// A figure with `decimals` decimals, or "n/a" when there is none (nothing was scored).
+fn fixed(x: Option<f64>, decimals: usize) -> String {
+    x.map_or_else(|| "n/a".into(), |x| format!("{x:.decimals$}"))
+}
+
+/// The fast section's two tables, measured: the kinematic predictors on Table 3's scenes and
+/// on ETH/UCY.
+pub struct FastTables {
+    /// Table 3's scenes.
+    pub scenes: LeadTable,
+    /// ETH/UCY.
+    pub pedestrians: LeadTable,
+}
+
+/// Measures the fast section's tables.
+pub fn fast_tables(data: &[(&'static str, Vec<Recording>)]) -> FastTables {
+    let cfg = Config::default();
+    FastTables {
+        scenes: LeadTable::of(&scene_rows(&REPORTED_SEEDS, &FAST, &cfg)),
+        pedestrians: LeadTable::of(&pedestrian_rows(data, &FAST, &cfg)),
+    }
 }
 
 /// The fast section: the protocol and the kinematic predictors' tables.
-pub fn fast_markdown(data: &[(&'static str, Vec<Recording>)]) -> String {
+pub fn fast_text(fast: &FastTables) -> String {
     let cfg = Config::default();
     let mut out = String::new();
     out.push_str(&intro(&cfg));
@@ -163,10 +250,15 @@ pub fn fast_markdown(data: &[(&'static str, Vec<Recording>)]) -> String {
         REPORTED_SEEDS.start,
         REPORTED_SEEDS.end - 1
     );
-    out.push_str(&table("scenes", &scene_rows(&REPORTED_SEEDS, &FAST, &cfg)));
+    out.push_str(&fast.scenes.render("scenes"));
     out.push_str("\nETH/UCY (every recording in full; UNIV is its two recordings):\n\n");
-    out.push_str(&table("benchmark", &pedestrian_rows(data, &FAST, &cfg)));
+    out.push_str(&fast.pedestrians.render("benchmark"));
     out
+}
+
+/// The fast section, measured now.
+pub fn fast_markdown(data: &[(&'static str, Vec<Recording>)]) -> String {
+    fast_text(&fast_tables(data))
 }
 
 fn intro(cfg: &Config) -> String {
@@ -175,7 +267,9 @@ fn intro(cfg: &Config) -> String {
          Generated by `cargo xtask coverage`; do not edit by hand. `cargo xtask coverage --check` \
          (run by `cargo test`) fails when the fast section is stale; the full section between the \
          markers (AR, RBF, BP and the tuning, minutes in release) is rewritten by `cargo xtask \
-         coverage` only. Numbers are compared at their printed precision.\n\n\
+         coverage` only, and the check reads it back: its worst gaps, verdicts and chosen setting \
+         must follow from its other figures, and cv's rows must be what cv gives now. Numbers are \
+         compared at their printed precision.\n\n\
          `ppide_predict::conformal` turns a predictor's past errors into prediction sets: for every \
          lead time k, a radius r_k around the position predicted k rounds ahead that should hold \
          the true position with probability 1 − α. This file measures how often it does, online, \
@@ -224,214 +318,19 @@ fn intro(cfg: &Config) -> String {
     )
 }
 
-/// The full section: the learned predictors, the targets, the tuning and the pooling.
+/// The full section (minutes in release), measured now.
 pub fn full_markdown(data: &[(&'static str, Vec<Recording>)], progress: &dyn Fn(&str)) -> String {
-    let cfg = Config::default();
-    let mut out = String::from("## AR and the networks\n\nAs above.\n\n");
-    let clock = std::time::Instant::now();
-    let scene = scene_rows(&REPORTED_SEEDS, &FULL, &cfg);
-    progress(&format!(
-        "coverage: full predictors on scenes, {:.0} s",
-        clock.elapsed().as_secs_f64()
-    ));
-    let ped = pedestrian_rows(data, &FULL, &cfg);
-    progress(&format!(
-        "coverage: full predictors on pedestrians, {:.0} s",
-        clock.elapsed().as_secs_f64()
-    ));
-    out.push_str("Table 3's scenes:\n\n");
-    out.push_str(&table("scenes", &scene));
-    out.push_str("\nETH/UCY:\n\n");
-    out.push_str(&table("benchmark", &ped));
-    let cv_scene = scene_rows(&REPORTED_SEEDS, &[PredictorKind::Cv], &cfg);
-    let cv_ped = pedestrian_rows(data, &[PredictorKind::Cv], &cfg);
-    let all: Vec<&Row> = scene
-        .iter()
-        .chain(&ped)
-        .chain(&cv_scene)
-        .chain(&cv_ped)
-        .collect();
-    out.push_str(&targets(&all));
-    out.push_str(&tuning(progress));
-    out.push_str(&pooling(data, progress));
-    out
-}
-
-/// The target's verdict per predictor: every lead of every data set within 2 points.
-fn targets(rows: &[&Row]) -> String {
-    let mut out = format!(
-        "\n## The target\n\nAt α = {DEFAULT_ALPHA}, coverage within {:.0} points of {:.0}% at every \
-         lead, for cv, AR and BP, on both data sets:\n\n| predictor | worst lead, Table 3 | worst lead, ETH/UCY | target |\n|---|---|---|---|\n",
-        100.0 * TARGET_GAP,
-        100.0 * (1.0 - DEFAULT_ALPHA)
-    );
-    for kind in TARGETS {
-        let worst = |pedestrians: bool| {
-            rows.iter()
-                .filter(|r| r.kind == kind && r.data.ends_with("obstacles") != pedestrians)
-                .map(|r| {
-                    let g = r.coverage.worst_gap(DEFAULT_ALPHA);
-                    (g, r.data.clone())
-                })
-                .fold((0.0, String::new()), |a, b| if b.0 > a.0 { b } else { a })
-        };
-        let (s, sd) = worst(false);
-        let (p, pd) = worst(true);
-        let met = s <= TARGET_GAP && p <= TARGET_GAP;
-        let _ = writeln!(
-            out,
-            "| {kind} | {:.1} points ({sd}) | {:.1} points ({pd}) | {} |",
-            100.0 * s,
-            100.0 * p,
-            if met { "met" } else { "missed" }
-        );
-    }
-    out
-}
-
-/// One tuning candidate's result.
-struct Candidate {
-    settings: ConformalSettings,
-    prior_speed: f64,
-    gap: f64,
-    radius: f64,
-}
-
-/// The settings of the tuning grid measured on the held-out scenes, and the chosen one.
-fn tune(progress: &dyn Fn(&str)) -> (Vec<Candidate>, usize) {
-    let mut out = Vec::new();
-    for &gamma in &GAMMAS {
-        for &window in &WINDOWS {
-            for &prior_speed in &PRIOR_SPEEDS {
-                let cfg = Config {
-                    settings: ConformalSettings { gamma, window },
-                    prior_speed,
-                    ..Config::default()
-                };
-                let rows = scene_rows(&TUNING_SEEDS, &[PredictorKind::Cv, PredictorKind::Ar], &cfg);
-                let gap = rows
-                    .iter()
-                    .map(|r| r.coverage.worst_gap(DEFAULT_ALPHA))
-                    .fold(0.0, f64::max);
-                let radius =
-                    rows.iter().map(|r| r.coverage.mean_radius()).sum::<f64>() / rows.len() as f64;
-                out.push(Candidate {
-                    settings: cfg.settings,
-                    prior_speed,
-                    gap,
-                    radius,
-                });
-            }
+    let full = full::measure(data, progress);
+    if let Some(c) = full.grid.get(full.chosen) {
+        let picked = (c.gamma, c.window, c.prior_speed);
+        let defaults = (DEFAULT_GAMMA, SCORE_WINDOW, PRIOR_SPEED);
+        if picked != defaults {
+            progress(&format!(
+                "coverage: WARNING: the tuning picks γ, window, prior = {picked:?}, the code's defaults are {defaults:?}"
+            ));
         }
-        progress(&format!("coverage: tuned γ = {gamma}"));
     }
-    let eligible = |c: &Candidate| c.gap <= TUNE_GAP;
-    let best = (0..out.len())
-        .filter(|&i| eligible(&out[i]))
-        .min_by(|&a, &b| out[a].radius.total_cmp(&out[b].radius))
-        .or_else(|| (0..out.len()).min_by(|&a, &b| out[a].gap.total_cmp(&out[b].gap)))
-        .unwrap_or(0);
-    (out, best)
-}
-
-fn tuning(progress: &dyn Fn(&str)) -> String {
-    let (grid, best) = tune(progress);
-    let chosen = &grid[best];
-    let defaults = (DEFAULT_GAMMA, SCORE_WINDOW, PRIOR_SPEED);
-    let picked = (
-        chosen.settings.gamma,
-        chosen.settings.window,
-        chosen.prior_speed,
-    );
-    if defaults != picked {
-        progress(&format!(
-            "coverage: WARNING: the tuning picks γ, window, prior = {picked:?}, the code's defaults are {defaults:?}"
-        ));
-    }
-    let mut out = format!(
-        "\n## Tuning: which data chose what\n\n\
-         γ, the window and the prior's speed were chosen on held-out scenes only: Table 3's \
-         generator at seeds {}..={} (Table 3 reports seeds 1..500; this file seeds {}..={}), \
-         10 and 50 obstacles, cv and AR, {} rounds each. Among the settings whose worst lead \
-         (over both sizes and both predictors) is within {:.0} point of 95%, the one with the \
-         smallest mean radius (over leads, sizes and predictors) is the default: γ = {}, window \
-         {}, prior {} m/s (the code's defaults: γ = {}, window {}, prior {} m/s). The ETH/UCY \
-         recordings tuned nothing: every figure on them is on data the settings never saw. The \
-         design (pooling by class, below) was chosen while looking at both.\n\n\
-         Each cell: worst lead's distance from 95%, points / mean radius, m.\n\n| γ | window |",
-        TUNING_SEEDS.start,
-        TUNING_SEEDS.end - 1,
-        REPORTED_SEEDS.start,
-        REPORTED_SEEDS.end - 1,
-        SCENE_ROUNDS,
-        100.0 * TUNE_GAP,
-        picked.0,
-        picked.1,
-        picked.2,
-        defaults.0,
-        defaults.1,
-        defaults.2,
-    );
-    for s in PRIOR_SPEEDS {
-        let _ = write!(out, " prior {s} m/s |");
-    }
-    out.push_str("\n|---|---|");
-    out.push_str(&"---|".repeat(PRIOR_SPEEDS.len()));
-    out.push('\n');
-    for row in grid.chunks(PRIOR_SPEEDS.len()) {
-        let s = row[0].settings;
-        let _ = write!(out, "| {} | {} |", s.gamma, s.window);
-        for c in row {
-            let mark = if std::ptr::eq(c, chosen) {
-                " **(chosen)**"
-            } else {
-                ""
-            };
-            let _ = write!(out, " {:.1} / {:.2}{mark} |", 100.0 * c.gap, c.radius);
-        }
-        out.push('\n');
-    }
-    out
-}
-
-/// Why the scores are pooled by class: the three poolings side by side.
-fn pooling(data: &[(&'static str, Vec<Recording>)], progress: &dyn Fn(&str)) -> String {
-    let mut out = String::from(
-        "\n## Why pooled, and by class\n\nThe same measurement with the obstacles' scores \
-         calibrated per obstacle (each obstacle its own calibrator), pooled (one calibrator for \
-         all) and pooled by class (the default), cv and AR, on the held-out scenes and on \
-         ETH/UCY. Each cell: worst lead's distance from 95%, points / mean radius over the \
-         leads, m.\n\n| data | predictor | per obstacle | pooled | by class |\n|---|---|---|---|---|\n",
-    );
-    for kind in [PredictorKind::Cv, PredictorKind::Ar] {
-        let per = [Pooling::PerObstacle, Pooling::Pooled, Pooling::Classes].map(|pooling| {
-            let cfg = Config {
-                pooling,
-                ..Config::default()
-            };
-            let mut rows = scene_rows(&TUNING_SEEDS, &[kind], &cfg);
-            for r in &mut rows {
-                r.data = format!("{}, held-out seeds", r.data);
-            }
-            rows.extend(pedestrian_rows(data, &[kind], &cfg));
-            rows
-        });
-        for i in 0..per[0].len() {
-            let _ = write!(out, "| {} | {kind} |", per[0][i].data);
-            for p in &per {
-                let c = &p[i].coverage;
-                let _ = write!(
-                    out,
-                    " {:.1} / {:.2} |",
-                    100.0 * c.worst_gap(DEFAULT_ALPHA),
-                    c.mean_radius()
-                );
-            }
-            out.push('\n');
-        }
-        progress(&format!("coverage: pooling compared for {kind}"));
-    }
-    out
+    full::render(&full)
 }
 
 /// The file as the check expects it: a fresh fast section before the file's own full one.

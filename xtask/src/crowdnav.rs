@@ -5,17 +5,23 @@
 //! beside CrowdNav's published figures for its invisible setting. The file has two parts: the
 //! setup and a smoke table of [`SMOKE_EPISODES`] episodes, which `--check` (and `cargo test`)
 //! regenerate and compare; and the full table between [`FULL_BEGIN`] and [`FULL_END`], with
-//! measured wall times, which only the full run rewrites.
+//! measured wall times, which only the full run rewrites and the check reads back
+//! ([`full_problems`]).
 
 use ppide_astar::GridAstar;
 use ppide_crowd::{Crossing, CrowdParams};
-use ppide_planner::{RunReport, SimConfig, run};
+use ppide_planner::{SimConfig, run};
 use ppide_predict::PredictorKind;
 use ppide_scene::DynamicProblem;
+use ppide_sim::RunReport;
 use ppide_spacetime::reference_run;
 use rayon::prelude::*;
 use std::fmt::Write;
 use std::sync::Arc;
+
+mod check;
+
+pub use check::problems as full_problems;
 
 /// Where the results go, relative to the workspace root.
 pub const CROWDNAV_PATH: &str = "docs/crowdnav.md";
@@ -131,18 +137,12 @@ pub fn episodes(first: u64, n: u64) -> Vec<DynamicProblem> {
 
 /// One configuration's results.
 pub struct Outcome {
-    labels: (String, String, String),
-    episodes: usize,
-    success: usize,
-    collision: usize,
-    timeout: usize,
-    times: Vec<f64>,
-    /// Successes arriving after CrowdNav's effective limit (its episodes end at 24 s).
-    late: usize,
+    /// What the table prints of them.
+    pub tally: Tally,
     /// Wall time of the batch, s.
     pub seconds: f64,
-    /// CPU time of the batch (all threads), s.
-    pub cpu_seconds: f64,
+    /// CPU time of the batch (all threads), s; `None` where it cannot be read (off Linux).
+    pub cpu_seconds: Option<f64>,
 }
 
 /// CrowdNav ends an episode at the first round starting at `time_limit - 1` or later.
@@ -153,48 +153,66 @@ impl Outcome {
         let (clock, cpu) = (std::time::Instant::now(), cpu_seconds());
         let reports: Vec<RunReport> = problems.par_iter().map(|p| runner.run(p)).collect();
         let seconds = clock.elapsed().as_secs_f64();
-        let cpu_seconds = cpu_seconds() - cpu;
-        let mut o = Outcome {
+        let cpu_seconds = cpu_seconds().zip(cpu).map(|(after, before)| after - before);
+        let mut t = Tally {
             labels: runner.labels(),
             episodes: reports.len(),
             success: 0,
             collision: 0,
             timeout: 0,
-            times: Vec::new(),
+            mean_time: None,
             late: 0,
-            seconds,
-            cpu_seconds,
         };
+        let mut times = Vec::new();
         for r in &reports {
             if r.result.collisions > 0 {
-                o.collision += 1;
+                t.collision += 1;
             } else if r.result.reached {
-                o.success += 1;
-                o.times.push(r.result.travel_time);
-                o.late += usize::from(r.result.travel_time > CROWDNAV_EFFECTIVE_LIMIT);
+                t.success += 1;
+                times.push(r.result.travel_time);
+                t.late += usize::from(r.result.travel_time > CROWDNAV_EFFECTIVE_LIMIT);
             } else {
-                o.timeout += 1;
+                t.timeout += 1;
             }
         }
-        o
-    }
-
-    fn rate(&self, k: usize) -> String {
-        format!("{:.3}", k as f64 / self.episodes.max(1) as f64)
-    }
-
-    fn mean_time(&self) -> String {
-        if self.times.is_empty() {
-            return "-".into();
+        t.mean_time = (!times.is_empty()).then(|| times.iter().sum::<f64>() / times.len() as f64);
+        Outcome {
+            tally: t,
+            seconds,
+            cpu_seconds,
         }
-        format!(
-            "{:.2}",
-            self.times.iter().sum::<f64>() / self.times.len() as f64
-        )
+    }
+}
+
+/// A configuration's row as the tables print it (the deterministic columns).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tally {
+    /// (planner, predictor, safety mode).
+    pub labels: (String, String, String),
+    /// Episodes run.
+    pub episodes: usize,
+    /// Of them: reached the goal without a collision.
+    pub success: usize,
+    /// Collided.
+    pub collision: usize,
+    /// Neither.
+    pub timeout: usize,
+    /// The mean time to goal over the successes, s (`None`: no success).
+    pub mean_time: Option<f64>,
+    /// Successes arriving after CrowdNav's effective limit (its episodes end at 24 s).
+    pub late: usize,
+}
+
+impl Tally {
+    fn rate(&self, k: usize) -> String {
+        if self.episodes == 0 {
+            return "n/a".into();
+        }
+        format!("{:.3}", k as f64 / self.episodes as f64)
     }
 
-    /// The deterministic columns.
-    fn row(&self) -> String {
+    /// The table's row.
+    pub fn row(&self) -> String {
         let (planner, predictor, safety) = &self.labels;
         format!(
             "| {planner} | {predictor} | {safety} | {} | {} | {} | {} | {} | {} |",
@@ -202,7 +220,7 @@ impl Outcome {
             self.rate(self.success),
             self.rate(self.collision),
             self.rate(self.timeout),
-            self.mean_time(),
+            self.mean_time.map_or("-".into(), |t| format!("{t:.2}")),
             self.late
         )
     }
@@ -218,7 +236,9 @@ fn setup() -> String {
         "# CrowdNav-style crowds\n\n\
          Generated by `cargo xtask crowdnav`; do not edit by hand. `cargo xtask crowdnav --check` (run by \
          `cargo test`) fails when the setup or the smoke table is stale; the full table between the markers \
-         is rewritten only by the full run (`--episodes N`, default {DEFAULT_EPISODES}).\n\n\
+         is rewritten only by the full run (`--episodes N`, default {DEFAULT_EPISODES}), and the check \
+         reads it back: its rates must be counts of its episodes that add up, its times must scale, and \
+         no row may show fewer outcomes of a kind than its first episodes, the smoke table's, give now.\n\n\
          The benchmark of CrowdNav (Chen et al., \"Crowd-Robot Interaction\", ICRA 2019), rebuilt in the \
          project so that crowd-navigation users can compare: `ppide gen --crowd circle --humans {HUMANS} --seed S` \
          writes one episode (crate ppide-crowd, docs/scenario.md).\n\n\
@@ -275,49 +295,105 @@ fn setup() -> String {
     )
 }
 
-/// The smoke table: the first [`SMOKE_EPISODES`] reported episodes, cheap configurations.
-fn smoke() -> String {
+/// The smoke table's rows: the first [`SMOKE_EPISODES`] reported episodes, cheap
+/// configurations.
+pub fn smoke_tallies() -> Vec<Tally> {
     let problems = episodes(FIRST_SEED, SMOKE_EPISODES);
+    smoke_configurations()
+        .iter()
+        .map(|runner| Outcome::of(runner, &problems).tally)
+        .collect()
+}
+
+/// The setup and the smoke table of these rows.
+pub fn fast_text(smoke: &[Tally]) -> String {
     let mut out = format!(
-        "## Smoke table ({SMOKE_EPISODES} episodes)\n\nThe first {SMOKE_EPISODES} reported episodes with every \
+        "{}## Smoke table ({SMOKE_EPISODES} episodes)\n\nThe first {SMOKE_EPISODES} reported episodes with every \
          configuration but BP, regenerated by the check so that a change in the loop shows up as a stale \
-         file.\n\n{HEADER}"
+         file.\n\n{HEADER}",
+        setup()
     );
-    for runner in smoke_configurations() {
-        let _ = writeln!(out, "{}", Outcome::of(&runner, &problems).row());
+    for t in smoke {
+        let _ = writeln!(out, "{}", t.row());
     }
     out
 }
 
 /// The fast part of the file: the setup and the smoke table.
 pub fn fast_markdown() -> String {
-    format!("{}{}", setup(), smoke())
+    fast_text(&smoke_tallies())
 }
 
-/// The full table over `n` episodes, with the wall time of each configuration.
-pub fn full_markdown(n: u64, progress: &dyn Fn(&str)) -> String {
+/// One configuration's time over the full table's episodes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Timing {
+    /// (planner, predictor).
+    pub labels: (String, String),
+    /// Wall time, s.
+    pub wall: f64,
+    /// CPU time of all threads, s (`None`: not measured, off Linux).
+    pub cpu: Option<f64>,
+    /// Wall time scaled to 1,000 episodes, s.
+    pub wall_per_1000: f64,
+    /// CPU time scaled to 1,000 episodes, s.
+    pub cpu_per_1000: Option<f64>,
+}
+
+/// The full table's figures, as printed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullTable {
+    /// Episodes per configuration.
+    pub episodes: u64,
+    /// One row per configuration of [`configurations`], in order.
+    pub rows: Vec<Tally>,
+    /// The load averages when the run began and when it ended, as printed.
+    pub load: (String, String),
+    /// One per configuration, in order.
+    pub timings: Vec<Timing>,
+}
+
+/// Runs the full table over `n` episodes, timing each configuration.
+pub fn measure_full(n: u64, progress: &dyn Fn(&str)) -> FullTable {
     let problems = episodes(FIRST_SEED, n);
+    let load_before = load();
+    let (mut rows, mut timings) = (Vec::new(), Vec::new());
+    for runner in configurations() {
+        let o = Outcome::of(&runner, &problems);
+        progress(&format!("crowdnav: {:.1} s: {}", o.seconds, o.tally.row()));
+        let per_1000 = 1000.0 / n as f64;
+        let (planner, predictor, _) = o.tally.labels.clone();
+        timings.push(Timing {
+            labels: (planner, predictor),
+            wall: o.seconds,
+            cpu: o.cpu_seconds,
+            wall_per_1000: o.seconds * per_1000,
+            cpu_per_1000: o.cpu_seconds.map(|c| c * per_1000),
+        });
+        rows.push(o.tally);
+    }
+    FullTable {
+        episodes: n,
+        rows,
+        load: (load_before, load()),
+        timings,
+    }
+}
+
+/// A figure with `decimals` decimals, or "n/a".
+fn fixed(x: Option<f64>, decimals: usize) -> String {
+    x.map_or_else(|| "n/a".into(), |x| format!("{x:.decimals$}"))
+}
+
+/// The full table's text.
+pub fn render_full(full: &FullTable) -> String {
+    let n = full.episodes;
     let mut out = format!(
         "## {n} circle crossings, {HUMANS} humans\n\nSeeds {FIRST_SEED} to {}. The published rows are CrowdNav's for \
          its invisible setting, as published (500 episodes of its own).\n\n{HEADER}",
         FIRST_SEED + n - 1
     );
-    let load_before = load();
-    let mut timings = String::new();
-    for runner in configurations() {
-        let o = Outcome::of(&runner, &problems);
-        progress(&format!("crowdnav: {:.1} s: {}", o.seconds, o.row()));
-        let _ = writeln!(out, "{}", o.row());
-        let (planner, predictor, _) = &o.labels;
-        let per_1000 = 1000.0 / n as f64;
-        let _ = writeln!(
-            timings,
-            "| {planner} | {predictor} | {:.1} | {:.1} | {:.0} | {:.0} |",
-            o.seconds,
-            o.cpu_seconds,
-            o.seconds * per_1000,
-            o.cpu_seconds * per_1000
-        );
+    for t in &full.rows {
+        let _ = writeln!(out, "{}", t.row());
     }
     for (name, success, collision, time) in PUBLISHED {
         let _ = writeln!(
@@ -330,32 +406,42 @@ pub fn full_markdown(n: u64, progress: &dyn Fn(&str)) -> String {
         out,
         "\nThe time each configuration's {n} episodes took (release build, rayon over the episodes on \
          the machine's 2 cores), as wall time and as CPU time of all threads, and both scaled to 1,000 \
-         episodes. The machine is shared: its load average (1, 5 and 15 minutes) was {load_before} when \
+         episodes. The machine is shared: its load average (1, 5 and 15 minutes) was {} when \
          the run began and {} when it ended, so the wall times are longer than on an idle machine, \
          where 1,000 episodes take about half the CPU time.\n\n\
          | planner | predictor | wall time / s | CPU time / s | wall time per 1,000 / s | CPU time per 1,000 / s |\n\
-         |---|---|---|---|---|---|\n{timings}",
-        load()
+         |---|---|---|---|---|---|\n",
+        full.load.0, full.load.1
     );
+    for t in &full.timings {
+        let (planner, predictor) = &t.labels;
+        let _ = writeln!(
+            out,
+            "| {planner} | {predictor} | {:.1} | {} | {:.0} | {} |",
+            t.wall,
+            fixed(t.cpu, 1),
+            t.wall_per_1000,
+            fixed(t.cpu_per_1000, 0)
+        );
+    }
     out
 }
 
+/// The full table over `n` episodes, with the wall time of each configuration.
+pub fn full_markdown(n: u64, progress: &dyn Fn(&str)) -> String {
+    render_full(&measure_full(n, progress))
+}
+
 /// This process's CPU time so far, all threads, s (Linux's /proc/self/stat: user plus system
-/// time in USER_HZ ticks, which Linux fixes at 100 a second; 0 elsewhere).
-fn cpu_seconds() -> f64 {
-    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else {
-        return 0.0;
-    };
+/// time in USER_HZ ticks, which Linux fixes at 100 a second); `None` where there is no such
+/// file or it does not read as one.
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
     // The fields after the command name (which is in parentheses and may hold spaces).
-    let rest = stat.rsplit_once(')').map_or("", |(_, r)| r);
-    let field = |k: usize| -> f64 {
-        rest.split_whitespace()
-            .nth(k)
-            .and_then(|x| x.parse().ok())
-            .unwrap_or(0.0)
-    };
+    let (_, rest) = stat.rsplit_once(')')?;
+    let field = |k: usize| -> Option<f64> { rest.split_whitespace().nth(k)?.parse().ok() };
     // utime and stime are the 14th and 15th fields; the state (3rd) is the first after ')'.
-    (field(11) + field(12)) / 100.0
+    Some((field(11)? + field(12)?) / 100.0)
 }
 
 /// The load averages (Linux's /proc/loadavg), for the timings' context.

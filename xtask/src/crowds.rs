@@ -7,10 +7,11 @@
 use crate::records::RecordSet;
 use crate::{TaskError, at};
 use ppide_pedestrians::{BENCHMARKS, ImportOptions, Recording, SECONDS_PER_FRAME, import, parse};
-use ppide_planner::{RunReport, SimConfig, run};
+use ppide_planner::{SimConfig, run};
 use ppide_predict::PredictorKind;
 use ppide_records::{FORMAT, Header, Keys, Record, Records, Shard};
 use ppide_scene::DynamicProblem;
+use ppide_sim::RunReport;
 use ppide_spacetime::reference_run;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};

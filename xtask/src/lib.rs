@@ -15,6 +15,8 @@ pub mod perf;
 pub mod pictures;
 pub mod predictor_tables;
 pub mod records;
+pub mod sections;
+pub mod static_stats;
 pub mod table3;
 pub mod tables_task;
 pub mod verify;

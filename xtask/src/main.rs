@@ -22,19 +22,21 @@
 //!   crossing (docs/images/pedestrians-crossing.html), keeps the slow
 //!   section (BP rows and fit times) and builds the crossings from their records in
 //!   data/records/crossings/; `--crossings` reruns the crossings (their records too), then as
-//!   `--quick`; `--check` fails when those are stale (fit times are measured, so never checked).
+//!   `--quick`; `--check` fails when those are stale or the slow section does not hold
+//!   together (fit times are measured, so only their labels are checked).
 //!   `cargo test` checks the kinematic baselines, the crossings against their records, the
 //!   picture and the replay (AR and RBF are slow in a debug build).
 //! - `cargo xtask crowdnav [--episodes N] [--quick | --check]`: regenerate docs/crowdnav.md
 //!   (PPIDE and A* with every predictor, and the space-time reference, over N CrowdNav-style
 //!   circle crossings, default 1,000, beside CrowdNav's published rows); `--quick` regenerates
 //!   the setup and the smoke table and keeps the full table; `--check` fails when those are
-//!   stale (`cargo test` runs it).
+//!   stale or the full table does not hold together (`cargo test` runs it).
 //! - `cargo xtask coverage [--quick | --check]`: regenerate docs/coverage.md (the coverage of
 //!   the calibrated prediction sets per lead time on Table 3's scenes and ETH/UCY, and the
 //!   tuning of their settings on held-out seeds; about ten minutes on 2 cores, for BP and the
 //!   tuning grid); `--quick` regenerates the fast section (the kinematic predictors) and keeps
-//!   the full one; `--check` (run by `cargo test`) fails when the fast section is stale.
+//!   the full one; `--check` (run by `cargo test`) fails when the fast section is stale or the
+//!   full one does not hold together (read back: `xtask::sections`).
 //! - `cargo xtask docs [--check]`: run every `ppide` command of README.md and docs/*.md (in
 //!   a scratch folder each, with the release binary) and write the outputs they show under
 //!   `<!-- output: COMMAND -->`; `--check` writes nothing and fails when a command fails or a
@@ -323,7 +325,13 @@ fn perf(check: bool, reuse: Option<&std::path::Path>) -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let facts = perf::parse_facts(&stdout);
+    let facts = match perf::parse_facts(&stdout) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
     if check {
         let fresh = perf::table(&facts, None);
         let committed = perf::section(&current).map(table_lines).unwrap_or_default();
@@ -379,8 +387,9 @@ const STATIC_PROPERTIES: [(&str, &str); 5] = [
 ];
 
 /// The property tests whose every case is a whole dynamic run.
-const RUN_PROPERTIES: [(&str, &str); 2] = [
+const RUN_PROPERTIES: [(&str, &str); 3] = [
     ("ppide-planner", "--test=safety"),
+    ("ppide-planner", "--test=guarded"),
     ("ppide-spacetime", "--test=planning"),
 ];
 
@@ -466,55 +475,7 @@ fn fuzz((seconds, runs): (u64, Option<u64>), only: Option<&str>) -> ExitCode {
 }
 
 fn static_stats(sims: u64, seed: u64) -> ExitCode {
-    use ppide_scene::{GenParams, generate};
-    use ppide_search::{PaperSearch, Planner, Visgraph};
-    println!("| scene | planner | mean R | worst R / R* | runs repaired | fallbacks |");
-    println!("|---|---|---|---|---|---|");
-    for (n, v) in [(10, 50), (50, 250)] {
-        let problems: Vec<_> = (seed..seed + sims)
-            .map(|s| {
-                generate(&GenParams::new(n, v, s))
-                    .expect("generator parameters are valid")
-                    .validate()
-                    .expect("generated scenes validate")
-            })
-            .collect();
-        let best: Vec<f64> = problems
-            .iter()
-            .map(|p| {
-                Visgraph
-                    .plan(&p.world, p.start, p.goal)
-                    .map_or(f64::NAN, |pl| pl.length())
-            })
-            .collect();
-        let planners: [Box<dyn Planner>; 3] = [
-            Box::new(PaperSearch { smooth: false }),
-            Box::new(PaperSearch { smooth: true }),
-            Box::new(Visgraph),
-        ];
-        for planner in &planners {
-            let (mut r_sum, mut worst, mut repaired, mut fallbacks, mut ok) =
-                (0.0, 1.0f64, 0, 0, 0);
-            for (p, b) in problems.iter().zip(&best) {
-                let Ok(plan) = planner.plan(&p.world, p.start, p.goal) else {
-                    continue;
-                };
-                ok += 1;
-                r_sum += plan.length() / p.start.distance(p.goal);
-                worst = worst.max(plan.length() / b);
-                repaired += usize::from(plan.repairs > 0);
-                fallbacks += usize::from(plan.fallback);
-            }
-            println!(
-                "| {n} obstacles / {v} vertices | {} | {:.4} | {:.4} | {}/{ok} | {}/{ok} |",
-                planner.name(),
-                r_sum / ok as f64,
-                worst,
-                repaired,
-                fallbacks
-            );
-        }
-    }
+    print!("{}", xtask::static_stats::table(sims, seed));
     ExitCode::SUCCESS
 }
 
@@ -529,8 +490,11 @@ fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
         }
     };
     let current = std::fs::read_to_string(root.join(ped::PEDESTRIANS_PATH)).unwrap_or_default();
+    let mut fast_rows = Vec::new();
     let files = if quick {
-        match ped::files_keeping(&data, &current, true) {
+        let (fast, rows) = ped::fast_markdown(&data, &|_| {});
+        fast_rows = rows;
+        match ped::files_keeping_with(&data, &fast, &current, true) {
             Ok(files) => files,
             Err(e) => {
                 eprintln!("xtask: {e}");
@@ -577,6 +541,14 @@ fn pedestrians((check, quick): (bool, bool)) -> ExitCode {
             );
             return ExitCode::FAILURE;
         }
+        let problems = ped::kept_problems(&current, &fast_rows);
+        if !problems.is_empty() {
+            eprintln!(
+                "{}: the slow section does not hold together (run `cargo xtask pedestrians`):\n{problems}",
+                ped::PEDESTRIANS_PATH
+            );
+            return ExitCode::FAILURE;
+        }
         eprintln!("{} and its picture are up to date", ped::PEDESTRIANS_PATH);
         return ExitCode::SUCCESS;
     }
@@ -608,11 +580,20 @@ fn crowdnav(episodes: u64, (check, quick): (bool, bool)) -> ExitCode {
         );
         full
     };
-    let fresh = cn::FULL_SECTION.assemble(&cn::fast_markdown(), &full);
+    let smoke = cn::smoke_tallies();
+    let fresh = cn::FULL_SECTION.assemble(&cn::fast_text(&smoke), &full);
     if check {
         if !xtask::fresh::same_at_printed_precision(&current, &fresh) {
             eprintln!(
                 "stale: {}: run `cargo xtask crowdnav --quick` (or `cargo xtask crowdnav`) and commit",
+                cn::CROWDNAV_PATH
+            );
+            return ExitCode::FAILURE;
+        }
+        let problems = cn::full_problems(&full, &smoke);
+        if !problems.is_empty() {
+            eprintln!(
+                "{}: the full table does not hold together (run `cargo xtask crowdnav`):\n{problems}",
                 cn::CROWDNAV_PATH
             );
             return ExitCode::FAILURE;
@@ -634,6 +615,9 @@ fn coverage((check, quick): (bool, bool)) -> ExitCode {
         }
     };
     let current = std::fs::read_to_string(root.join(cov::COVERAGE_PATH)).unwrap_or_default();
+    if check {
+        return coverage_check(&data, &current);
+    }
     let fresh = if quick {
         cov::markdown_keeping_full(&data, &current)
     } else {
@@ -645,18 +629,36 @@ fn coverage((check, quick): (bool, bool)) -> ExitCode {
         );
         cov::FULL_SECTION.assemble(&cov::fast_markdown(&data), &full)
     };
-    if check {
-        if !xtask::fresh::same_at_printed_precision(&current, &fresh) {
-            eprintln!(
-                "stale: {}: run `cargo xtask coverage --quick` (or `cargo xtask coverage`) and commit",
-                cov::COVERAGE_PATH
-            );
-            return ExitCode::FAILURE;
-        }
-        eprintln!("{} is up to date", cov::COVERAGE_PATH);
-        return ExitCode::SUCCESS;
-    }
     write_files(&root, &[(cov::COVERAGE_PATH.to_string(), fresh)])
+}
+
+/// `coverage --check`: the fast section regenerated and compared, the full one read back and
+/// checked (what `cargo test` runs: xtask/tests/coverage_is_fresh.rs).
+fn coverage_check(
+    data: &[(&'static str, Vec<ppide_pedestrians::Recording>)],
+    current: &str,
+) -> ExitCode {
+    use xtask::coverage as cov;
+    let cheap = cov::cheap(data);
+    let full = cov::FULL_SECTION.of(current);
+    let fresh = cov::FULL_SECTION.assemble(&cov::fast_text(&cheap.fast), &full);
+    if !xtask::fresh::same_at_printed_precision(current, &fresh) {
+        eprintln!(
+            "stale: {}: run `cargo xtask coverage --quick` (or `cargo xtask coverage`) and commit",
+            cov::COVERAGE_PATH
+        );
+        return ExitCode::FAILURE;
+    }
+    let problems = cov::full_problems(&full, &cheap);
+    if !problems.is_empty() {
+        eprintln!(
+            "{}: the full section does not hold together (run `cargo xtask coverage`):\n{problems}",
+            cov::COVERAGE_PATH
+        );
+        return ExitCode::FAILURE;
+    }
+    eprintln!("{} is up to date", cov::COVERAGE_PATH);
+    ExitCode::SUCCESS
 }
 
 /// Writes generated files under the workspace root ([`xtask::write_files`]).

@@ -12,14 +12,16 @@
 //! faer, whose SIMD path depends on the CPU. A diverging AR or RBF figure (1e100 m) may still
 //! differ by more on another CPU; then `--check` fails there and `--quick` rewrites it.
 
+mod check;
 mod evaluate;
 mod picture;
 mod prose;
 mod published;
 
+pub use check::problems as kept_problems;
 pub use evaluate::{Row, fast_methods, medium_methods, run, slow_methods};
 pub use picture::picture;
-pub use prose::{fast_markdown, medium_markdown, slow_markdown};
+pub use prose::{Scores, fast_markdown, medium_markdown, medium_text, slow_markdown, slow_text};
 pub use published::published_cv;
 
 use crate::{TaskError, at};
@@ -130,7 +132,16 @@ pub fn files_keeping(
     current: &str,
     medium: bool,
 ) -> Result<crate::Files, TaskError> {
-    let (fast, _) = fast_markdown(data, &|_| {});
+    files_keeping_with(data, &fast_markdown(data, &|_| {}).0, current, medium)
+}
+
+/// [`files_keeping`] with the fast part already written.
+pub fn files_keeping_with(
+    data: &[Benchmark],
+    fast: &str,
+    current: &str,
+    medium: bool,
+) -> Result<crate::Files, TaskError> {
     let medium = if medium {
         medium_markdown(data, &|_| {}).0
     } else {
@@ -143,7 +154,7 @@ pub fn files_keeping(
     Ok(vec![
         (
             PEDESTRIANS_PATH.to_string(),
-            assemble(&fast, &medium, &slow_section(current), &crossings),
+            assemble(fast, &medium, &slow_section(current), &crossings),
         ),
         (PICTURE_PATH.to_string(), picture(data)),
     ]

@@ -47,21 +47,36 @@ pub struct Facts {
     pub polyanya_length: String,
 }
 
-/// The facts lines of the benchmark's output.
-pub fn parse_facts(stdout: &str) -> Vec<Facts> {
+/// The facts lines of the benchmark's output; a byte count that is not a number is an error
+/// naming the line (a table of 0 KiB would look measured).
+pub fn parse_facts(stdout: &str) -> Result<Vec<Facts>, TaskError> {
     stdout
         .lines()
-        .filter_map(|l| {
+        .enumerate()
+        .filter_map(|(i, l)| {
             let f: Vec<&str> = l.split('\t').collect();
-            (f.len() == 11 && f[0] == "facts").then(|| Facts {
+            (f.len() == 11 && f[0] == "facts").then_some((i, f))
+        })
+        .map(|(i, f)| {
+            let bytes = |k: usize, what: &str| -> Result<u64, TaskError> {
+                f[k].parse().map_err(|_| {
+                    format!(
+                        "the peer benchmark's output, line {}: {what} `{}` is not a byte count",
+                        i + 1,
+                        f[k]
+                    )
+                    .into()
+                })
+            };
+            Ok(Facts {
                 scene: f[1].into(),
                 obstacles: f[2].into(),
                 vertices: f[3].into(),
                 nodes: f[4].into(),
                 edges: f[5].into(),
-                prepared_bytes: f[6].parse().unwrap_or(0),
-                world_bytes: f[7].parse().unwrap_or(0),
-                mesh_bytes: f[8].parse().unwrap_or(0),
+                prepared_bytes: bytes(6, "prepared_bytes")?,
+                world_bytes: bytes(7, "world_bytes")?,
+                mesh_bytes: bytes(8, "mesh_bytes")?,
                 ours_length: f[9].into(),
                 polyanya_length: f[10].into(),
             })
@@ -234,7 +249,7 @@ mod tests {
     #[test]
     fn facts_lines_parse_and_tables_blank_their_timings() {
         let out = "noise\nfacts\tstar_5\t1\t10\t5\t5\t2048\t1024\t4096\t1.5000\t1.4999\n";
-        let facts = parse_facts(out);
+        let facts = parse_facts(out).unwrap();
         assert_eq!(facts.len(), 1);
         assert_eq!(facts[0].mesh_bytes, 4096);
         let t = table(&facts, None);
@@ -248,5 +263,12 @@ mod tests {
         let file = format!("a\n{BEGIN}\nold\n{END}\nb\n");
         let new = replace_section(&file, "new\n").unwrap();
         assert_eq!(section(&new), Some("\nnew\n"));
+    }
+
+    #[test]
+    fn an_unparseable_byte_count_is_an_error_not_zero() {
+        let out = "facts\tstar_5\t1\t10\t5\t5\t2048\t1.5e3\t4096\t1.5000\t1.4999\n";
+        let e = parse_facts(out).unwrap_err().to_string();
+        assert!(e.contains("line 1: world_bytes `1.5e3`"), "{e}");
     }
 }

@@ -7,10 +7,11 @@ use crate::TaskError;
 use crate::paper::TABLE3;
 use crate::records::RecordSet;
 use ppide_astar::GridAstar;
-use ppide_planner::bench::{BatchRun, SETUP, Setup, Summary, batch, shown, summarize};
+use ppide_planner::bench::batch;
 use ppide_planner::{Forecast, Safety, SimConfig};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_records::{BenchSetup, TABLE3_HEADER, or_na, pct, table3_row};
+use ppide_sim::bench::{BatchRun, SETUP, Setup, Summary, shown, summarize};
 use ppide_spacetime::{Comparison, SeededReference, Yardstick, compare, compare_with};
 use std::collections::HashMap;
 use std::fmt::Write;
@@ -91,11 +92,20 @@ impl Row {
             noise,
         }
     }
+
+    const fn guarded(kind: Option<PredictorKind>, radius: f64, noise: f64) -> Row {
+        Row {
+            kind,
+            safety: Safety::Guarded,
+            radius,
+            noise,
+        }
+    }
 }
 
-/// Table 3's rows: the paper's modes, then every predictor in the timed and the receding (default)
-/// mode at radius 0 and 0.5, and AR with sensing noise.
-const ROWS: [Row; 18] = [
+/// Table 3's rows: the paper's modes, then every predictor in the timed, the receding (default)
+/// and the guarded mode at radius 0 and 0.5, and AR with sensing noise.
+const ROWS: [Row; 25] = [
     Row::paper(Some(PredictorKind::Bp), Safety::Snapshot),
     Row::paper(Some(PredictorKind::Bp), Safety::Swept),
     Row::paper(Some(PredictorKind::Ar), Safety::Snapshot),
@@ -114,6 +124,13 @@ const ROWS: [Row; 18] = [
     Row::receding(Some(PredictorKind::Ar), 0.5, 0.0),
     Row::receding(Some(PredictorKind::Bp), 0.5, 0.0),
     Row::receding(Some(PredictorKind::Ar), 0.0, 0.05),
+    Row::guarded(None, 0.0, 0.0),
+    Row::guarded(Some(PredictorKind::Ar), 0.0, 0.0),
+    Row::guarded(Some(PredictorKind::Bp), 0.0, 0.0),
+    Row::guarded(None, 0.5, 0.0),
+    Row::guarded(Some(PredictorKind::Ar), 0.5, 0.0),
+    Row::guarded(Some(PredictorKind::Bp), 0.5, 0.0),
+    Row::guarded(Some(PredictorKind::Ar), 0.0, 0.05),
 ];
 
 /// The smoke version's rows.
@@ -294,7 +311,7 @@ fn setup_text(setup: &Setup) -> String {
          of polygons spinning, speeds up to {1} m/s; the robot at {2} m/s, rounds of {3} s, a \
          {4} s time limit; A* on cells of 0.5 m (the workspace side / 200). These are our choices: \
          the paper gives only the robot speed and the obstacle counts. All in \
-         `ppide_planner::bench::SETUP` and `ppide_scene` defaults.\n",
+         `ppide_sim::bench::SETUP` and `ppide_scene` defaults.\n",
         setup.size,
         setup.max_obstacle_speed,
         ppide_scene::DEFAULT_SPEED,
@@ -401,8 +418,10 @@ pub fn full_markdown(
          machine. R and the travel time are over the runs that reached the goal; R* is the exact optimum's on \
          the t = 0 snapshot of the same runs. The paper's own modes (snapshot: plan against the predicted \
          poses; swept: against the regions swept over two rounds) follow the plan at v0 with a point robot; \
-         timed checks a finite set of timed motions against the predictions, and receding (the default) \
-         plans the next seconds in space-time among calibrated prediction sets (docs/dynamic.md); both \
+         timed checks a finite set of timed motions against the predictions, receding (the default) \
+         plans the next seconds in space-time among calibrated prediction sets (docs/dynamic.md), and \
+         guarded keeps the receding mode's committed motion out of where the obstacles could be under \
+         the scenes' declared speed bound (docs/dynamic.md, \"The guarded mode\"); all three \
          with the default margin of 0.1 m. Min clearance is the \
          smallest over all runs of a row: negative means some run penetrated an obstacle. The \
          spacetime rows are the space-time reference (docs/reference.md): a planner that knows every \

@@ -5,8 +5,9 @@ use crate::Failure;
 use crate::dynamic::{DynPlanner, LoopArgs, metres_within};
 use crate::plan::write_file;
 use clap::Args;
-use ppide_planner::bench::{BatchRun, SETUP, Setup, batch};
+use ppide_planner::bench::batch;
 use ppide_records::{BenchSetup, Header, Keys, Record, Records, Shard};
+use ppide_sim::bench::{BatchRun, SETUP, Setup};
 use std::io::IsTerminal;
 
 /// The options of `ppide bench`.
@@ -90,6 +91,8 @@ fn records_setup(args: &BenchArgs, planners: &[DynPlanner]) -> BenchSetup {
         cell,
         reference_cell,
         reference_moves,
+        obstacle_speed_bound,
+        contingency_rounds,
     } = common;
     BenchSetup {
         obstacles: *obstacles,
@@ -115,6 +118,8 @@ fn records_setup(args: &BenchArgs, planners: &[DynPlanner]) -> BenchSetup {
         reference_moves: *reference_moves,
         max_obstacle_speed: *max_obstacle_speed,
         radius: *radius,
+        obstacle_speed_bound: *obstacle_speed_bound,
+        contingency_rounds: *contingency_rounds,
     }
 }
 
@@ -283,6 +288,7 @@ fn bench_setup(args: &BenchArgs) -> Result<Setup, Failure> {
     Ok(Setup {
         max_obstacle_speed: args.max_obstacle_speed,
         radius,
+        obstacle_speed_bound: args.common.bound()?,
         ..SETUP
     })
 }

@@ -53,8 +53,9 @@ pub struct LoopArgs {
     #[arg(long, value_parser = parse_forecast, default_value = "bp")]
     pub(crate) predictor: Forecast,
     /// The safety mode: receding (plan the next --lookahead seconds in space-time among the
-    /// predictions, check it, fall back to timed), timed (check every candidate motion over the
-    /// horizon), swept or snapshot (the paper: plan against the predicted poses and follow the
+    /// predictions, check it, fall back to timed), guarded (receding, its committed motion kept
+    /// out of where obstacles within the scenario's obstacle_speed_bound could be), timed
+    /// (check every candidate motion over the horizon), swept or snapshot (the paper: plan against the predicted poses and follow the
     /// plan).
     #[arg(long, default_value_t = Safety::Receding)]
     pub(crate) safety: Safety,
@@ -91,6 +92,14 @@ pub struct LoopArgs {
     /// The space-time reference's moves between lattice points: 8 or 16.
     #[arg(long, default_value_t = 16)]
     pub(crate) reference_moves: u8,
+    /// What the robot assumes of the obstacles' speed, m/s, in place of the scenario's
+    /// `obstacle_speed_bound` (the judge counts the obstacles that break it).
+    #[arg(long)]
+    pub(crate) obstacle_speed_bound: Option<f64>,
+    /// Rounds after the committed one the guarded mode's contingency must stay out of the
+    /// reachable sets (1 to 10; default 1).
+    #[arg(long)]
+    pub(crate) contingency_rounds: Option<usize>,
 }
 
 /// A finite number of metres from 0 to `max`, or the field's error naming that range (and why
@@ -196,7 +205,29 @@ impl LoopArgs {
         cfg.horizon = self.horizon;
         cfg.lookahead = self.lookahead;
         cfg.alpha = self.alpha;
+        if let Some(n) = self.contingency_rounds {
+            if !(1..=10).contains(&n) {
+                return Err(Failure::input("contingency-rounds: must be from 1 to 10"));
+            }
+            cfg.contingency_rounds = n;
+        }
         Ok(cfg)
+    }
+
+    /// The bound to declare in place of the scenario's, checked (`--obstacle-speed-bound`).
+    pub(crate) fn bound(&self) -> Result<Option<f64>, Failure> {
+        self.obstacle_speed_bound
+            .map(|b| {
+                if b.is_finite() && (0.0..=ppide_scene::limits::MAX_BOUND).contains(&b) {
+                    Ok(b)
+                } else {
+                    Err(Failure::input(format!(
+                        "obstacle-speed-bound: must be a number from 0 to {} m/s",
+                        ppide_scene::limits::MAX_BOUND
+                    )))
+                }
+            })
+            .transpose()
     }
 }
 
@@ -339,8 +370,11 @@ pub fn simulate_run(
     args: &SimulateArgs,
     keep_trace: bool,
 ) -> Result<Simulation, Failure> {
-    let scenario =
+    let mut scenario =
         ppide_scene::Scenario::from_json(text).map_err(|e| Failure::input(e.to_string()))?;
+    if let Some(b) = args.common.bound()? {
+        scenario.obstacle_speed_bound = Some(b);
+    }
     let problem = scenario
         .validate_dynamic()
         .map_err(|e| Failure::input(e.to_string()))?;

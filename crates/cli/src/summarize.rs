@@ -3,8 +3,8 @@
 
 use crate::Failure;
 use clap::Args;
-use ppide_planner::bench::{shown, summarize};
 use ppide_records::{BenchSetup, Records, merge, or_na};
+use ppide_sim::bench::{shown, summarize};
 use std::io::Read;
 
 /// The options of `ppide summarize`.
@@ -137,8 +137,28 @@ pub fn print_summary(setup: &BenchSetup, records: &Records) -> Result<(), Failur
             shown(s.timings.median_round_micros, 1)
         );
     }
+    print_guard(setup, records)?;
     if setup.reference {
         print_yardstick(records)?;
+    }
+    Ok(())
+}
+
+/// The price of the guarded mode's guarantee and the bound's breaches, a line per planner:
+/// printed in guarded mode, or when some obstacle broke the declared bound.
+fn print_guard(setup: &BenchSetup, records: &Records) -> Result<(), Failure> {
+    for p in &records.header.planners {
+        let runs = records.batch_runs(p);
+        let sum = |f: fn(&ppide_trace::RunResult) -> usize| -> usize {
+            runs.iter().map(|r| f(&r.report.result)).sum()
+        };
+        let (waits, unguarded) = (sum(|r| r.waits), sum(|r| r.unguarded_rounds));
+        let broken = sum(|r| r.bound_violations);
+        if setup.safety == ppide_trace::Safety::Guarded || broken > 0 {
+            out!(
+                "{p}: {waits} rounds waited, {unguarded} rounds with no motion out of the reachable sets, {broken} (round, obstacle) breaches of the declared bound"
+            );
+        }
     }
     Ok(())
 }
@@ -163,7 +183,7 @@ fn print_yardstick(records: &Records) -> Result<(), Failure> {
         "reference (spacetime, margin 0): a collision-free trajectory in {found} of {} runs; \
          plan time median {} ms, max {} ms",
         verdicts.len(),
-        shown(ppide_planner::median(&micros).map(|m| m / 1e3), 1),
+        shown(ppide_sim::median(&micros).map(|m| m / 1e3), 1),
         shown(micros.last().map(|m| m / 1e3), 1)
     );
     for r in verdicts.iter().filter(|r| r.fields["avoidable"] != true) {

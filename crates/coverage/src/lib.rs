@@ -11,7 +11,7 @@
 //! results.
 //!
 //! - [`measure`]: any obstacles, round and number of rounds.
-//! - [`scenes`]: Table 3's scenes (`ppide gen --dynamic`, [`ppide_planner::bench::scene`]),
+//! - [`scenes`]: Table 3's scenes (`ppide gen --dynamic`, [`ppide_sim::bench::scene`]),
 //!   [`SCENE_ROUNDS`] rounds each.
 //! - [`recording`]: an ETH/UCY recording imported as the crowd crossings import it
 //!   (`ppide_pedestrians::import`: every pedestrian present only while recorded), all of it.
@@ -137,10 +137,10 @@ pub struct LeadCoverage {
     pub seconds: f64,
     /// Predictions scored.
     pub scored: u64,
-    /// Share of them within their radius.
-    pub coverage: f64,
-    /// Mean radius issued, m.
-    pub mean_radius: f64,
+    /// Share of them within their radius (`None` when none was scored: no rate to report).
+    pub coverage: Option<f64>,
+    /// Mean radius issued, m (`None` when none was scored).
+    pub mean_radius: Option<f64>,
 }
 
 impl Coverage {
@@ -175,31 +175,39 @@ impl Coverage {
             .iter()
             .enumerate()
             .map(|(k, t)| {
-                let n = t.scored.max(1) as f64;
+                let n = (t.scored > 0).then_some(t.scored as f64);
                 LeadCoverage {
                     lead: k + 1,
                     // Rounded to the nanosecond so that 3 × 0.4 prints as 1.2.
                     seconds: ((k + 1) as f64 * self.round * 1e9).round() / 1e9,
                     scored: t.scored,
-                    coverage: t.covered as f64 / n,
-                    mean_radius: t.radius_sum / n,
+                    coverage: n.map(|n| t.covered as f64 / n),
+                    mean_radius: n.map(|n| t.radius_sum / n),
                 }
             })
             .collect()
     }
 
-    /// The largest distance of any lead's coverage from 1 − α.
-    pub fn worst_gap(&self, alpha: f64) -> f64 {
-        self.rows()
+    /// The largest distance of any lead's coverage from 1 − α; `None` when a lead has
+    /// nothing scored (or there are no leads), as its gap could be anything.
+    pub fn worst_gap(&self, alpha: f64) -> Option<f64> {
+        let gaps = self
+            .rows()
             .iter()
-            .map(|r| (r.coverage - (1.0 - alpha)).abs())
-            .fold(0.0, f64::max)
+            .map(|r| r.coverage.map(|c| (c - (1.0 - alpha)).abs()))
+            .collect::<Option<Vec<f64>>>()?;
+        gaps.into_iter().reduce(f64::max)
     }
 
-    /// The mean over leads of the mean radius, m.
-    pub fn mean_radius(&self) -> f64 {
-        let rows = self.rows();
-        rows.iter().map(|r| r.mean_radius).sum::<f64>() / rows.len().max(1) as f64
+    /// The mean over leads of the mean radius, m; `None` when a lead has nothing scored (or
+    /// there are no leads).
+    pub fn mean_radius(&self) -> Option<f64> {
+        let radii = self
+            .rows()
+            .iter()
+            .map(|r| r.mean_radius)
+            .collect::<Option<Vec<f64>>>()?;
+        (!radii.is_empty()).then(|| radii.iter().sum::<f64>() / radii.len() as f64)
     }
 }
 
@@ -232,7 +240,7 @@ pub fn measure(
         let sensed: Vec<[f64; 2]> = poses.iter().map(|p| p.position.to_array()).collect();
         coverage.add(&sets.observe(j, &sensed, &present)?);
         forecaster.sense_present(&poses, &present);
-        let mut ahead = forecaster.predict(obstacles, t, round, leads);
+        let mut ahead = forecaster.predict(None, &present, t, round, leads);
         forecaster.screen(&mut ahead, &reach, round);
         // An absent obstacle has no prediction (and no set).
         let predicted: Vec<Vec<[f64; 2]>> = ahead
@@ -245,7 +253,7 @@ pub fn measure(
 }
 
 /// The coverage over Table 3's scenes of seeds `seeds` (`obstacles` obstacles, `vertices`
-/// vertices, [`ppide_planner::bench::SETUP`]), [`SCENE_ROUNDS`] rounds each.
+/// vertices, [`ppide_sim::bench::SETUP`]), [`SCENE_ROUNDS`] rounds each.
 pub fn scenes(
     seeds: Range<u64>,
     obstacles: usize,
@@ -254,11 +262,11 @@ pub fn scenes(
     leads: usize,
     cfg: &Config,
 ) -> Result<Coverage, CoverageError> {
-    let setup = ppide_planner::bench::SETUP;
+    let setup = ppide_sim::bench::SETUP;
     let parts = seeds
         .into_par_iter()
         .map(|seed| {
-            let p = ppide_planner::bench::scene(seed, obstacles, vertices, setup)
+            let p = ppide_sim::bench::scene(seed, obstacles, vertices, setup)
                 .map_err(CoverageError::Scene)?;
             measure(&p.obstacles, p.round, SCENE_ROUNDS, leads, kind, cfg)
         })

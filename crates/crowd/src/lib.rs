@@ -53,6 +53,9 @@ pub const SQUARE_WIDTH: f64 = 10.0;
 pub const HUMAN_RADIUS: f64 = 0.3;
 /// A human's preferred (and top) speed, m/s.
 pub const HUMAN_SPEED: f64 = 1.0;
+/// The bound the crowds declare on every point's speed, m/s: a human's top speed, and 0.01 m/s
+/// for the tracks' millimetre rounding (up to 0.006 m/s over a 0.25 s step).
+pub const SPEED_BOUND: f64 = HUMAN_SPEED + 0.01;
 /// The robot's radius, m.
 pub const ROBOT_RADIUS: f64 = 0.3;
 /// The robot's top speed, m/s.
@@ -218,6 +221,7 @@ pub fn generate(params: &CrowdParams) -> Result<Scenario, CrowdError> {
                 bounce: None,
             })),
             present: None,
+            spin_bound: None,
         })
         .collect();
     Ok(Scenario {
@@ -231,5 +235,7 @@ pub fn generate(params: &CrowdParams) -> Result<Scenario, CrowdError> {
         }),
         round: Some(ROUND),
         time_limit: Some(TIME_LIMIT),
+        obstacle_speed_bound: Some(SPEED_BOUND),
+        obstacle_spin_bound: None,
     })
 }

@@ -7,9 +7,14 @@
 //! one closed free wedge: that is what makes touching obstacles a single barrier, while a lone
 //! vertex can still be grazed. Every comparison of directions is exact.
 //!
+//! A path that turns straight back at `x` is the one exception to keeping its side: pushed off,
+//! it is a hairpin on one side of the line it runs along, which is its left on the way in and
+//! its right on the way out, or the reverse ([`Passage`]). Only where nothing but that line
+//! touches `x` (a lone wall's end) may it instead wind round `x` and keep its side.
+//!
 //! The public surface is [`Junction`]'s queries, in points (a direction is "toward `p`"),
-//! [`Wedge`] (one of its free wedges wider than π) and [`Sides`]; the directions, contacts and
-//! arcs they are computed from stay inside the crate.
+//! [`Wedge`] (one of its free wedges wider than π), [`Sides`] and [`Passage`]; the directions,
+//! contacts and arcs they are computed from stay inside the crate.
 
 use crate::predicates::orient;
 use glam::DVec2;
@@ -51,6 +56,11 @@ impl Sides {
     pub fn right(self) -> bool {
         self.0 & 2 != 0
     }
+
+    /// Left for right and right for left.
+    fn swapped(self) -> Sides {
+        Sides::new(self.right(), self.left())
+    }
 }
 
 impl BitAnd for Sides {
@@ -72,6 +82,40 @@ impl BitOr for Sides {
     /// The sides free in either.
     fn bitor(self, o: Sides) -> Sides {
         Sides(self.0 | o.0)
+    }
+}
+
+/// How a path through a junction's centre carries the sides of its run of contact: to which
+/// sides it may be pushed off as it leaves, given those it may be pushed off to as it arrives
+/// (both relative to its direction of travel). A path that turns keeps its side; one that
+/// turns straight back on itself swaps them, unless it may wind round the centre.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Passage {
+    /// The sides a path may keep through the centre.
+    keep: Sides,
+    /// The sides of arrival from which a path may leave on the other side.
+    swap: Sides,
+}
+
+impl Passage {
+    /// No way through.
+    pub(crate) const BLOCKED: Passage = Passage {
+        keep: Sides::NONE,
+        swap: Sides::NONE,
+    };
+
+    /// A passage that keeps the sides `sides`, as every path that does not turn back does.
+    pub(crate) fn keeping(sides: Sides) -> Passage {
+        Passage {
+            keep: sides,
+            swap: Sides::NONE,
+        }
+    }
+
+    /// The sides a path may leave on when it may arrive on any of `arriving`. Empty: the path
+    /// cannot pass.
+    pub fn carry(self, arriving: Sides) -> Sides {
+        (arriving & self.keep) | (arriving & self.swap).swapped()
     }
 }
 
@@ -304,13 +348,9 @@ impl Junction {
         }
     }
 
-    /// Whether the open counter-clockwise sector from `a` to `b` is free: no ray strictly
-    /// inside it, and not occupied.
+    /// Whether the open counter-clockwise sector from `a` to `b` (not the same direction) is
+    /// free: no ray strictly inside it, and not occupied.
     fn sector_free(&self, a: Dir, b: Dir) -> bool {
-        if same_dir(self.at, a, b) {
-            // An empty sector: the path turns straight back on itself on this side.
-            return true;
-        }
         let inside = self
             .rays
             .iter()
@@ -318,22 +358,30 @@ impl Junction {
         !inside && self.arc_free(self.arc_after(a))
     }
 
-    /// The sides to which a path through the centre may be pushed off into free space,
-    /// arriving from the point `from` and leaving toward the point `to` (`None` at the path's
-    /// start or end; neither may be the centre itself). Empty: the path cannot pass here.
+    /// The sides to which a path through the centre may be pushed off into free space as it
+    /// leaves, arriving from the point `from` and leaving toward the point `to` (`None` at the
+    /// path's start or end; neither may be the centre itself), whatever side it arrived on.
+    /// Empty: the path cannot pass here. A path that turns back on itself may swap sides:
+    /// follow a run of contact through the centre with [`Junction::passage`].
     pub fn sides(&self, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
-        self.sides_dir(from.map(Dir::Toward), to.map(Dir::Toward))
+        self.passage(from, to).carry(Sides::BOTH)
     }
 
-    /// [`Junction::sides`] for directions.
-    fn sides_dir(&self, from: Option<Dir>, to: Option<Dir>) -> Sides {
+    /// How a path through the centre, arriving from the point `from` and leaving toward the
+    /// point `to` (as in [`Junction::sides`]), carries the sides of its run of contact.
+    pub fn passage(&self, from: Option<DVec2>, to: Option<DVec2>) -> Passage {
+        self.passage_dir(from.map(Dir::Toward), to.map(Dir::Toward))
+    }
+
+    /// [`Junction::passage`] for directions.
+    fn passage_dir(&self, from: Option<Dir>, to: Option<Dir>) -> Passage {
         if self.solid {
-            return Sides::NONE;
+            return Passage::BLOCKED;
         }
         if self.rays.is_empty() {
-            return Sides::BOTH;
+            return Passage::keeping(Sides::BOTH);
         }
-        match (from, to) {
+        let sides = match (from, to) {
             (None, None) => Sides::BOTH,
             (None, Some(d)) => Sides::new(
                 self.arc_free(self.arc_after(d)),
@@ -343,7 +391,27 @@ impl Junction {
                 self.arc_free(self.arc_before(r)),
                 self.arc_free(self.arc_after(r)),
             ),
+            (Some(r), Some(d)) if same_dir(self.at, r, d) => return self.turn_back(r),
             (Some(r), Some(d)) => Sides::new(self.sector_free(d, r), self.sector_free(r, d)),
+        };
+        Passage::keeping(sides)
+    }
+
+    /// A path that arrives from direction `r` and leaves back the same way. Pushed off to one
+    /// side of the line it runs along, it is a hairpin: that side is its left on the way in
+    /// (the arc clockwise of `r`) and its right on the way out, or the reverse, and the arc must
+    /// be free. It keeps its side only by winding round the centre, which crosses every ray but
+    /// `r`'s own: only where no other ray leaves the centre.
+    fn turn_back(&self, r: Dir) -> Passage {
+        let swap = Sides::new(
+            self.arc_free(self.arc_before(r)),
+            self.arc_free(self.arc_after(r)),
+        );
+        // With no ray but r's own, the one arc is the whole circle but r, on both sides of r.
+        let round = self.rays.iter().all(|&x| same_dir(self.at, r, x));
+        Passage {
+            keep: if round { swap } else { Sides::NONE },
+            swap,
         }
     }
 
@@ -483,5 +551,30 @@ mod tests {
         assert!(j.admits(v(1., 0.)));
         assert!(j.admits(v(-1., 1.)));
         assert_eq!(j.wedges().count(), 1);
+    }
+
+    #[test]
+    fn turning_back_swaps_sides_unless_it_can_wind_round() {
+        let x = v(0., 0.);
+        let east = Dir::Toward(v(1., 0.));
+        // A wall's interior: back along it, the side below stays below, which was the left
+        // (travelling west) and is now the right.
+        let wall = Junction::new(
+            x,
+            &[Contact::Ray(east), Contact::Ray(Dir::Axis(-1, 0))],
+            false,
+        );
+        let back = wall.passage_dir(Some(east), Some(east));
+        assert_eq!(back.carry(Sides::LEFT), Sides::RIGHT);
+        assert_eq!(back.carry(Sides::RIGHT), Sides::LEFT);
+        // A lone wall's end: round it, either side may become either.
+        let end = Junction::new(x, &[Contact::Ray(east)], false);
+        let round = end.passage_dir(Some(east), Some(east));
+        assert_eq!(round.carry(Sides::LEFT), Sides::BOTH);
+        // A polygon's edge, the polygon above: only the outside, the left on the way in.
+        let edge = Junction::new(x, &[Contact::Sector(east, Dir::Axis(-1, 0))], false);
+        let back = edge.passage_dir(Some(east), Some(east));
+        assert_eq!(back.carry(Sides::BOTH), Sides::RIGHT);
+        assert_eq!(back.carry(Sides::RIGHT), Sides::NONE);
     }
 }

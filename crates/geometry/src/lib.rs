@@ -3,7 +3,7 @@
 //! The main types are [`World`] (a [`Workspace`] rectangle and its [`Obstacle`]s), the
 //! obstacles themselves ([`Segment`], the paper's linear set L, and [`Polygon`], the planar set
 //! S), and [`Junction`], the free wedges of directions around a point where obstacle boundaries
-//! meet, which answers in [`Sides`] and [`Wedge`]s (the visibility graph of the exact optimum
+//! meet, which answers in [`Sides`], [`Passage`]s and [`Wedge`]s (the visibility graph of the exact optimum
 //! is built on it). The paper's two primitives are [`World::reach`] and [`dis`].
 //!
 //! `reach(p, q)` is exact: every decision goes through Shewchuk's adaptive `orient2d` (the
@@ -46,7 +46,7 @@ pub use hull::convex_hull;
 pub use inflate::{
     INFLATE_SIDES, INFLATE_SLACK, INFLATE_TOLERANCE, inflate, inflate_all, sides_for,
 };
-pub use junction::{Junction, Sides, Wedge};
+pub use junction::{Junction, Passage, Sides, Wedge};
 pub use predicates::{SegmentsMeet, collinear_between, on_segment, orient, segments_meet};
 pub use shapes::{Aabb, Location, Obstacle, Polygon, Segment, ShapeError, Workspace, rigid};
 pub use world::{Defect, LegProfile, Memo, PathFacts, World, dis, path_length, ratio};

@@ -176,7 +176,9 @@ impl World {
     /// The first defect of a polyline path, or `None` when the robot can follow it: every
     /// vertex is free, every leg is clear between its ends, and along every run of contact with
     /// obstacles (sliding along walls and edges, through the path's own vertices) the path can
-    /// be pushed off to one consistent side into free space.
+    /// be pushed off to one consistent side into free space. Where a run turns straight back,
+    /// that side is the one the hairpin stays on ([`Passage`](crate::Passage)); a repeated
+    /// vertex is no motion and joins the legs on either side of it.
     pub fn path_defect(&self, path: &[DVec2]) -> Option<Defect> {
         defect(&mut Direct(self), path)
     }

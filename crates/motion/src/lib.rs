@@ -25,10 +25,12 @@
 //!
 //! Depends only on ppide-geometry; no IO.
 
+pub mod bound;
 pub mod clearance;
 pub mod sweep;
 mod track;
 
+pub use bound::SpeedBound;
 pub use track::{Track, TrackError};
 
 use ppide_geometry::{DVec2, Obstacle, Workspace};

@@ -143,6 +143,7 @@ pub fn import(rec: &Recording, opts: &ImportOptions) -> Result<Scenario, ImportE
                 bounce: None,
             })),
             present: Some([samples[0][0], samples[samples.len() - 1][0]]),
+            spin_bound: None,
         })
         .collect();
     let mid = 0.5 * (lo[1] + hi[1]);
@@ -158,6 +159,8 @@ pub fn import(rec: &Recording, opts: &ImportOptions) -> Result<Scenario, ImportE
         }),
         round: Some(opts.round),
         time_limit: Some(end.max(opts.round)),
+        obstacle_speed_bound: None,
+        obstacle_spin_bound: None,
     };
     free_ends(&mut scenario, opts);
     Ok(scenario)

@@ -22,13 +22,12 @@ use i_overlay::core::fill_rule::FillRule;
 use i_overlay::float::simplify::SimplifyShape;
 use ppide_astar::GridAstar;
 use ppide_geometry::{Aabb, DVec2, Obstacle, Polygon, World, inflate, orient};
-use ppide_planner::bench::{SETUP, Setup, scene};
-use ppide_planner::{
-    DEFAULT_LOOKAHEAD, DEFAULT_MARGIN, Forecast, PLAN_EXTRA, SimConfig, Trace, run,
-};
+use ppide_planner::{DEFAULT_LOOKAHEAD, DEFAULT_MARGIN, Forecast, PLAN_EXTRA, SimConfig, run};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::DynamicProblem;
 use ppide_search::{PaperSearch, Planner};
+use ppide_sim::Trace;
+use ppide_sim::bench::{SETUP, Setup, scene};
 use std::cmp::Ordering;
 use std::hint::black_box;
 use std::ops::Range;

@@ -38,8 +38,9 @@ fn bench_round(c: &mut Criterion) {
                 let poses: Vec<_> = p.obstacles.iter().map(|o| o.pose(k as f64)).collect();
                 f.sense(&poses);
             }
+            let present = vec![true; n];
             group.bench_function(format!("predict_{}_{n}obs", kind.name()), |b| {
-                b.iter(|| f.predict(black_box(&p.obstacles), 10.0, 1.0, 2))
+                b.iter(|| f.predict(None, black_box(&present), 10.0, 1.0, 2))
             });
         }
     }

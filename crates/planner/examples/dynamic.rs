@@ -46,9 +46,9 @@ fn main() {
             report.result.reached,
             report.result.rounds,
             report.result.travel_time,
-            ppide_planner::bench::shown(report.result.ratio, 4),
+            ppide_sim::bench::shown(report.result.ratio, 4),
             report.result.collisions,
-            ppide_planner::bench::shown(report.result.min_clearance, 2)
+            ppide_sim::bench::shown(report.result.min_clearance, 2)
         );
         assert_eq!(trace.rounds.len(), report.result.rounds);
         assert!(report.result.reached, "{name}: the goal is reachable");

@@ -4,8 +4,8 @@
 //! spirit of the dynamic window approach), back along the way the robot came, and the rest of
 //! last round's choice.
 
-use crate::timed::TimedPath;
 use ppide_geometry::{DVec2, Workspace, World};
+use ppide_sim::TimedPath;
 
 /// Speeds (fractions of v0) at which the plan is followed.
 pub const FOLLOW_SPEEDS: [f64; 4] = [1.0, 0.75, 0.5, 0.25];

@@ -3,10 +3,10 @@
 //! must stay `need` away: its radius plus the margin), and the choice among them.
 
 use crate::candidates::Candidate;
-use crate::timed::TimedPath;
 use ppide_geometry::{DVec2, distance_point_segment};
 use ppide_motion::MovingObstacle;
 use ppide_motion::clearance::{Check, check};
+use ppide_sim::TimedPath;
 
 /// The largest obstacle motion within one sub-step of the safety check, m. Sub-stepped
 /// distances are reduced by it (the check is conservative), so it is also the excess clearance

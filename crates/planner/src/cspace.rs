@@ -4,7 +4,8 @@
 
 use crate::swept;
 use ppide_geometry::{DVec2, INFLATE_TOLERANCE, Obstacle, World, inflate};
-use ppide_motion::{MovingObstacle, Pose};
+use ppide_motion::Pose;
+use ppide_sim::{Mission, Outline};
 use ppide_trace::Safety;
 
 /// Extra growth of the regions the timed mode plans against, beyond the clearance its safety
@@ -57,7 +58,7 @@ fn region_kinds(safety: Safety, delta: f64, horizon: usize) -> Vec<(Region, bool
             vec![(Region::Predicted, true), (Region::Predicted, false)]
         }
         Safety::Snapshot => vec![(Region::Predicted, false)],
-        Safety::Receding => vec![
+        Safety::Receding | Safety::Guarded => vec![
             (Region::Last, true),
             (Region::Sensed, true),
             (Region::Shrunk, true),
@@ -101,7 +102,7 @@ fn shrunk(shape: Obstacle, delta: f64, free: [DVec2; 2]) -> Vec<Obstacle> {
 
 /// One region, built only when it is tried.
 fn region(
-    o: &MovingObstacle,
+    o: &Outline,
     kind: Region,
     grow: bool,
     now: Pose,
@@ -136,7 +137,7 @@ fn region(
 /// holds the robot is left out: the safety check, not the plan, keeps the robot clear of it.
 /// In snapshot mode (the paper) the predicted pose is kept whatever it holds.
 pub fn planning_world(
-    problem: &ppide_scene::DynamicProblem,
+    problem: &Mission,
     safety: Safety,
     sensed: &[Pose],
     predicted: &[Option<Vec<Pose>>],
@@ -144,9 +145,9 @@ pub fn planning_world(
     delta: &[f64],
 ) -> PlanningWorld {
     let mut fallbacks = 0;
-    let mut regions = Vec::with_capacity(problem.obstacles.len());
+    let mut regions = Vec::with_capacity(problem.outlines.len());
     for (i, (o, (now, ahead))) in problem
-        .obstacles
+        .outlines
         .iter()
         .zip(sensed.iter().zip(predicted))
         .enumerate()

@@ -3,6 +3,7 @@
 use ppide_geometry::DVec2;
 use ppide_motion::{Motion, MovingObstacle, Pose, Track, Trajectory};
 use ppide_predict::{Cv, Last, PredictError, Predictor, PredictorKind, Settings};
+use ppide_sim::Outline;
 
 /// Where predictions come from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -112,20 +113,24 @@ impl Forecaster {
     }
 
     /// The predicted poses 1, 2, ..., `steps` rounds ahead (at `t + k round`), per obstacle;
-    /// `None` for an obstacle that is not there now (the robot cannot know when it will be).
+    /// `None` for an obstacle that is not there now (`present`, as sensed: the robot cannot
+    /// know when it will be). The oracle's predictions are the true poses, read from `truth`,
+    /// which only the oracle's loop is given; without it the oracle predicts nothing.
     pub fn predict(
         &mut self,
-        obstacles: &[MovingObstacle],
+        truth: Option<&[MovingObstacle]>,
+        present: &[bool],
         t: f64,
         round: f64,
         steps: usize,
     ) -> Vec<Option<Vec<Pose>>> {
         match self.forecast {
-            Forecast::Oracle => obstacles
+            Forecast::Oracle => present
                 .iter()
-                .map(|o| {
-                    o.present_at(t)
-                        .then(|| (1..=steps).map(|k| o.pose(t + k as f64 * round)).collect())
+                .enumerate()
+                .map(|(i, &here)| {
+                    let o = truth?.get(i).filter(|_| here)?;
+                    Some((1..=steps).map(|k| o.pose(t + k as f64 * round)).collect())
                 })
                 .collect(),
             Forecast::Predictor(..) => self
@@ -203,26 +208,29 @@ impl Forecaster {
     }
 
     /// Each obstacle's predicted motion over the horizon, as an obstacle the safety check can
-    /// measure against: the true motion for the oracle; otherwise the sensed pose at `t`, then
-    /// the predicted ones a round apart, linear between (a [`Track`] with headings).
+    /// measure against: the true motion for the oracle (`truth`, given to the oracle's loop
+    /// only); otherwise the sensed pose at `t`, then the predicted ones a round apart, linear
+    /// between (a [`Track`] with headings).
     pub fn futures(
         &self,
-        obstacles: &[MovingObstacle],
+        outlines: &[Outline],
+        truth: Option<&[MovingObstacle]>,
         sensed: &[Pose],
         predicted: &[Option<Vec<Pose>>],
         t: f64,
         round: f64,
     ) -> Vec<MovingObstacle> {
-        if self.forecast == Forecast::Oracle {
-            return obstacles.to_vec();
+        if let (Forecast::Oracle, Some(truth)) = (self.forecast, truth) {
+            return truth.to_vec();
         }
-        obstacles
+        outlines
             .iter()
             .zip(sensed.iter().zip(predicted))
             .map(|(o, (now, ahead))| {
                 let Some(ahead) = ahead else {
                     // Not there now, and the robot cannot know when it will be.
-                    return MovingObstacle::new(o.base().clone(), Motion::new(Trajectory::Static))
+                    return o
+                        .moving(Motion::new(Trajectory::Static))
                         .present_only(f64::NEG_INFINITY, f64::NEG_INFINITY);
                 };
                 let mut samples = vec![(t, now.position, now.heading)];
@@ -243,7 +251,7 @@ impl Forecaster {
                         .expect("a finite sensed pose"),
                     )),
                 };
-                MovingObstacle::new(o.base().clone(), motion)
+                o.moving(motion)
             })
             .collect()
     }

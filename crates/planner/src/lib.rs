@@ -11,12 +11,14 @@
 //! falling back to the `timed` choice; or, in `timed` mode, on the best of many timed
 //! candidate motions (follow the plan, slower, stop and wait, wait, evasive
 //! moves, back the way it came) checked against every obstacle's predicted trajectory at every
-//! instant of the horizon. The judge ([`judge`]) checks the motion actually executed against
-//! the true obstacles.
+//! instant of the horizon. The simulator (`ppide_sim`) senses for the robot, executes its
+//! motion and judges it against the true obstacles.
 //!
-//! The loop ([`run_with`]) takes any [`Controller`]: [`RoundPlanner`] runs any
-//! `ppide_search::Planner` through these stages; a reference that knows the future can drive
-//! the same harness.
+//! [`RoundPlanner`] is PPIDE's controller (a `ppide_sim::Controller`: it sees only what the
+//! robot senses), running any `ppide_search::Planner` through these stages; [`OraclePlanner`]
+//! is the same loop given the true future in place of a predictor (an upper bound on what
+//! prediction can give), the one PPIDE run that reads the truth. [`run`] picks between them
+//! from the configuration.
 //!
 //! ```
 //! use ppide_planner::{Forecast, SimConfig, run};
@@ -38,36 +40,31 @@
 //! This crate does no IO. It measures compute time (the `*_micros` fields), the only outputs
 //! that differ between two runs of the same input.
 
+mod advance;
 pub mod bench;
 mod candidates;
 mod choose;
+mod commit;
 mod cspace;
 mod forecast;
-pub mod judge;
+pub mod guard;
 mod ppide;
 pub mod receding;
-mod sense;
 pub mod swept;
-mod timed;
 mod uncertainty;
 
 pub use candidates::{Candidate, CandidateKind};
 pub use choose::{MAX_CHECK_SUBSTEPS, SAFETY_STEP};
 pub use cspace::PLAN_EXTRA;
 pub use forecast::{Forecast, Forecaster, MAX_SENSED, PLAUSIBLE_FACTOR, PLAUSIBLE_SLACK};
-pub use judge::{Collision, SUBSTEP_MOVE};
-pub use ppide::{NEED_FLOOR, REPLAN_HYSTERESIS, RoundPlanner};
+pub use ppide::{NEED_FLOOR, OracleIsNoPredictor, OraclePlanner, REPLAN_HYSTERESIS, RoundPlanner};
 pub use ppide_predict::conformal::DEFAULT_ALPHA;
-pub use ppide_trace::{
-    RunOutcome, RunReport, RunResult, RunSetup, RunTimings, Safety, Trace, TraceRound, Violation,
-};
-pub use timed::TimedPath;
 pub use uncertainty::{ERROR_WINDOW, PredictionErrors, SET_GROWTH_ROUNDS, Uncertainty};
 
-use ppide_geometry::{DVec2, Obstacle};
-use ppide_motion::Pose;
 use ppide_scene::DynamicProblem;
-use ppide_search::{PaperSearch, Planner, Visgraph};
+use ppide_search::{PaperSearch, Planner};
+use ppide_sim::{RunReport, Sensing, Trace};
+pub use ppide_trace::Safety;
 use std::sync::Arc;
 
 /// The default margin of the timed mode, m: clearance held against predicted obstacles beyond
@@ -86,7 +83,7 @@ pub const DEFAULT_LOOKAHEAD: f64 = 4.0;
 pub struct SimConfig {
     /// The static planner run every round.
     pub planner: Arc<dyn Planner + Send + Sync>,
-    /// The method's name in reports and tables ([`RunSetup::planner`]): "ppide" is PPIDE, the
+    /// The method's name in reports and tables ([`ppide_sim::RunSetup::planner`]): "ppide" is PPIDE, the
     /// loop around the paper's search. It names the loop with its search, and so differs from
     /// the search's own [`Planner::name`] ("paper"), which names Algorithm 1 alone.
     pub method: String,
@@ -96,7 +93,8 @@ pub struct SimConfig {
     pub safety: Safety,
     /// Clearance beyond the robot's radius held against predicted obstacles, m.
     pub margin: f64,
-    /// Standard deviation of the Gaussian noise on sensed positions, m.
+    /// Standard deviation of the Gaussian noise on sensed positions, m (the simulator's
+    /// sensor, [`Sensing`]: the controller only sees what it gives).
     pub sensor_noise: f64,
     /// The seed of the sensing noise.
     pub noise_seed: u64,
@@ -107,6 +105,9 @@ pub struct SimConfig {
     /// The miscoverage of the receding mode's prediction sets: each holds the truth with
     /// probability at least 1 − alpha.
     pub alpha: f64,
+    /// Rounds after the committed one through which the `guarded` mode's contingency must
+    /// stay out of the reachable sets (at least 1).
+    pub contingency_rounds: usize,
 }
 
 impl std::fmt::Debug for SimConfig {
@@ -121,6 +122,7 @@ impl std::fmt::Debug for SimConfig {
             .field("horizon", &self.horizon)
             .field("lookahead", &self.lookahead)
             .field("alpha", &self.alpha)
+            .field("contingency_rounds", &self.contingency_rounds)
             .finish()
     }
 }
@@ -151,6 +153,7 @@ impl SimConfig {
             horizon: DEFAULT_HORIZON,
             lookahead: DEFAULT_LOOKAHEAD,
             alpha: ppide_predict::conformal::DEFAULT_ALPHA,
+            contingency_rounds: guard::DEFAULT_CONTINGENCY_ROUNDS,
         }
     }
 
@@ -164,96 +167,27 @@ impl SimConfig {
     }
 }
 
-/// What a round's decision records for the trace.
-#[derive(Debug, Clone, Default)]
-pub struct RoundRecord {
-    /// The predicted poses at the end of the round, per obstacle (`None` for one that is
-    /// absent: it has no prediction).
-    pub predicted_poses: Vec<Option<Pose>>,
-    /// The regions planned against, if they differ from the predicted obstacles.
-    pub regions: Option<Vec<Obstacle>>,
-    /// The path planned this round (empty if none).
-    pub path: Vec<DVec2>,
-    /// The receding mode's trajectory planned over its lookahead, `(t, position)` samples
-    /// (empty in the other modes, and when the round fell back to the timed choice).
-    pub planned: Vec<(f64, DVec2)>,
-    /// The receding mode's prediction sets, per obstacle: for each round of lead, the
-    /// predicted reference point and the clearance held beyond radius and margin (the set's
-    /// radius plus the heading's part), m. Empty in the other modes; empty for an absent
-    /// obstacle.
-    pub sets: Vec<Vec<(DVec2, f64)>>,
-}
-
-/// One round's decision.
-#[derive(Debug, Clone)]
-pub struct Decision {
-    /// The robot's motion this round: from the round's start and the robot's position, to the
-    /// round's end or the arrival at the goal. Speed never above v0.
-    pub motion: TimedPath,
-    /// For the trace.
-    pub record: RoundRecord,
-    /// The controller knows the goal can never be reached (no path, nothing moves).
-    pub hopeless: bool,
-    /// Planning compute time, µs.
-    pub plan_micros: f64,
-    /// Planning plus choosing the motion, µs.
-    pub round_micros: f64,
-    /// Prediction compute time, µs.
-    pub predict_micros: f64,
-    /// Obstacles planned against a smaller region.
-    pub swept_fallbacks: usize,
-    /// Obstacles whose prediction was implausibly fast and replaced by constant velocity.
-    pub implausible_predictions: usize,
-    /// No candidate was predicted safe over the horizon.
-    pub unsafe_round: bool,
-    /// The static planner's own path failed its exact check this round
-    /// (`ppide_search::Plan::self_check_failed`).
-    pub self_check_failed: bool,
-}
-
-/// Decides the robot's motion round by round. The harness ([`run_with`]) senses nothing
-/// itself: it asks, executes, judges and records.
-pub trait Controller {
-    /// What it is, on this problem, for the report: its names and settings, with what does
-    /// not apply to it absent.
-    fn setup(&self, problem: &DynamicProblem) -> RunSetup;
-    /// The motion for the round starting at `t` with the robot at `pos`.
-    fn decide(&mut self, problem: &DynamicProblem, t: f64, pos: DVec2) -> Decision;
-}
-
-/// Simulates one run of the configured planner; with `trace`, also returns every round.
-pub fn run(problem: &DynamicProblem, cfg: &SimConfig, trace: bool) -> (RunReport, Option<Trace>) {
-    let mut controller = RoundPlanner::new(cfg.clone(), problem.obstacles.len());
-    run_with(problem, &mut controller, trace)
-}
-
-mod harness;
-pub use harness::{
-    MOVE_SLACK, PlanVerdict, RoundClock, SPEED_SLACK, check_contract, judge_plan, run_with,
-};
-
-/// The median of sorted values (`None` for none).
-pub fn median(sorted: &[f64]) -> Option<f64> {
-    match sorted.len() {
-        0 => None,
-        n if n % 2 == 1 => Some(sorted[n / 2]),
-        n => Some(0.5 * (sorted[n / 2 - 1] + sorted[n / 2])),
+impl SimConfig {
+    /// The simulator's sensor for this configuration.
+    pub fn sensing(&self) -> Sensing {
+        Sensing {
+            noise: self.sensor_noise,
+            seed: self.noise_seed,
+        }
     }
 }
 
-/// The R* of the exact optimum on the t = 0 snapshot, grown by the robot's radius.
-fn optimum_ratio(problem: &DynamicProblem) -> Option<f64> {
-    let world = problem.world_at(0.0);
-    let world = if problem.radius > 0.0 {
-        ppide_geometry::World::new(
-            problem.workspace,
-            ppide_geometry::inflate_all(world.obstacles(), problem.radius),
-        )
-    } else {
-        world
-    };
-    Visgraph
-        .plan(&world, problem.start, problem.goal)
-        .ok()
-        .map(|p| ppide_geometry::ratio(p.length(), problem.start, problem.goal))
+/// Simulates one run of the configured planner; with `trace`, also returns every round. With
+/// [`Forecast::Oracle`] the loop is an [`OraclePlanner`], run by the simulator's
+/// `run_with_oracle`; with any real predictor a [`RoundPlanner`], which sees only the view.
+pub fn run(problem: &DynamicProblem, cfg: &SimConfig, trace: bool) -> (RunReport, Option<Trace>) {
+    let n = problem.obstacles.len();
+    let sensing = cfg.sensing();
+    match RoundPlanner::new(cfg.clone(), n) {
+        Ok(mut planner) => ppide_sim::run_with(problem, &sensing, &mut planner, trace),
+        Err(ppide::OracleIsNoPredictor) => {
+            let mut planner = OraclePlanner::new(cfg.clone(), n);
+            ppide_sim::run_with_oracle(problem, &sensing, &mut planner, trace)
+        }
+    }
 }

@@ -10,12 +10,14 @@
 //! it bounds from above, so that the check can agree). The plan minimises the estimated
 //! arrival: when the robot can stand clear until the horizon (or reaches the goal), plus the
 //! route's time to go from there ([`RouteGuide`]). Last round's trajectory, still clear, is the
-//! ceiling the search must beat (the warm start).
+//! ceiling the search must beat (the warm start). When neither passes the loop's check (no
+//! straight escape from its end stays clear through the lookout), the same search, held clear
+//! through the lookout ([`plan_clear_for`]), looks for a plan that is its own escape.
 
 use crate::choose::Needs;
-use crate::timed::TimedPath;
 use ppide_geometry::{DVec2, Workspace, World};
 use ppide_motion::MovingObstacle;
+use ppide_sim::TimedPath;
 use ppide_sipp::{
     Among, Bounds, Field, FieldFrame, Guide, Lattice, Moves, Need, SearchOutcome, Target, samples,
     search,
@@ -93,13 +95,20 @@ impl Guide for RouteGuide<'_> {
     }
 
     fn finish(&self, x: DVec2) -> Option<f64> {
-        self.route
+        // The cheapest vertex in sight: try them cheapest first, so that only the leg tests of
+        // the vertices cheaper than the answer are paid for (a route hugging a star of 2,000
+        // vertices has hundreds, and testing every leg made a round take seconds).
+        let mut by_cost: Vec<(f64, DVec2)> = self
+            .route
             .iter()
             .zip(&self.rest)
-            .filter(|(r, _)| **r == x || self.world.reach(x, **r))
-            .map(|(r, rest)| x.distance(*r) + rest)
-            .reduce(f64::min)
-            .map(|d| d / self.speed)
+            .map(|(r, rest)| (x.distance(*r) + rest, *r))
+            .collect();
+        by_cost.sort_by(|a, b| a.0.total_cmp(&b.0));
+        by_cost
+            .into_iter()
+            .find(|(_, r)| *r == x || self.world.reach(x, *r))
+            .map(|(d, _)| d / self.speed)
     }
 }
 
@@ -123,6 +132,9 @@ pub struct Ahead<'a> {
     pub lookahead: f64,
     /// The static route from the robot's position, if there is one.
     pub route: Option<&'a [DVec2]>,
+    /// Obstacles the plan must also keep clear of, each with its own need: the guarded mode's
+    /// reachable sets of the round (`crate::guard::Guard::sets_near`); empty otherwise.
+    pub also: &'a [(MovingObstacle, Need)],
 }
 
 /// A planned trajectory.
@@ -190,11 +202,16 @@ fn clear_throughout(motion: &TimedPath, among: Among<'_>, round: f64) -> bool {
     })
 }
 
-/// Following the route at v0 for the lookahead, if that is clear: the plan the search must beat
-/// (it can only by cutting the route's corners), and exactly straight where the route is.
-fn straight_along_route(q: &Ahead<'_>, among: Among<'_>, guide: &dyn Guide) -> Option<Planned> {
+/// Following the route at v0 for `hold` seconds, if that is clear: the plan the search must
+/// beat (it can only by cutting the route's corners), and exactly straight where the route is.
+fn straight_along_route(
+    q: &Ahead<'_>,
+    among: Among<'_>,
+    guide: &dyn Guide,
+    hold: f64,
+) -> Option<Planned> {
     let route = q.route.filter(|r| r.len() >= 2 && r[0] == q.pos)?;
-    let motion = TimedPath::along(route, q.speed, q.t, q.t + q.lookahead);
+    let motion = TimedPath::along(route, q.speed, q.t, q.t + hold);
     if !clear_throughout(&motion, among, q.needs.round) {
         return None;
     }
@@ -213,33 +230,54 @@ fn straight_along_route(q: &Ahead<'_>, among: Among<'_>, guide: &dyn Guide) -> O
 /// The receding-horizon plan of this round, if the search finds one within its bounds; it is
 /// no worse than `ceiling` (the estimated arrival of last round's trajectory, s after t).
 pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Planned> {
+    plan_clear_for(q, guide, ceiling, q.lookahead)
+}
+
+/// The best plan (by the guide, no worse than `ceiling`) that stays clear for `hold` seconds
+/// from the round's start, searched on the lattice of the lookahead's reach: with `hold` the
+/// lookahead, the round's plan; with `hold` the lookout's end, a plan that is its own escape
+/// (the robot may wait anywhere in the window, so a longer hold needs no larger window).
+pub fn plan_clear_for(
+    q: &Ahead<'_>,
+    guide: &dyn Guide,
+    ceiling: f64,
+    hold: f64,
+) -> Option<Planned> {
     let reach = q.speed * q.lookahead;
     let cell = reach / CELLS_PER_REACH;
     let ws = window(q.workspace, q.pos, reach, cell)?;
     let lattice = Lattice::new(&ws, cell, Moves::Sixteen, q.pos, q.goal, MAX_WINDOW_POINTS)?;
-    let needs: Vec<Need> = q
+    let mut needs: Vec<Need> = q
         .needs
         .by_lead
         .iter()
         .map(|b| profile(b, q.needs.round))
         .collect();
+    let mut obstacles = std::borrow::Cow::Borrowed(q.futures);
+    if !q.also.is_empty() {
+        let all = obstacles.to_mut();
+        for (o, n) in q.also {
+            all.push(o.clone());
+            needs.push(n.clone());
+        }
+    }
     let among = Among {
-        obstacles: q.futures,
+        obstacles: &obstacles,
         needs: &needs,
         origin: q.t,
         speed: q.speed,
     };
-    let straight = straight_along_route(q, among, guide).filter(|s| s.estimate <= ceiling);
+    let straight = straight_along_route(q, among, guide, hold).filter(|s| s.estimate <= ceiling);
     let ceiling = straight.as_ref().map_or(ceiling, |s| s.estimate);
     // A move beyond the horizon, so that a vertex free at the horizon has an interval past it.
-    let horizon = q.lookahead + lattice.longest_edge() / q.speed;
+    let horizon = hold + lattice.longest_edge() / q.speed;
     let frame = FieldFrame {
         quantum: ROUND_QUANTUM,
         origin: q.t,
         horizon,
         speed: q.speed,
     };
-    let mut field = Field::new(q.futures, &needs, &lattice, frame);
+    let mut field = Field::new(&obstacles, &needs, &lattice, frame);
     let bounds = Bounds {
         horizon,
         max_expansions: MAX_ROUND_EXPANSIONS,
@@ -247,10 +285,7 @@ pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Plan
         ceiling,
         weight: SEARCH_WEIGHT,
     };
-    let target = Target::Horizon {
-        at: q.lookahead,
-        guide,
-    };
+    let target = Target::Horizon { at: hold, guide };
     let (outcome, expansions) = search(&mut field, &lattice, q.speed, bounds, target);
     let SearchOutcome::Found(hops, estimate) = outcome else {
         return straight;
@@ -258,16 +293,16 @@ pub fn plan_ahead(q: &Ahead<'_>, guide: &dyn Guide, ceiling: f64) -> Option<Plan
     let at_goal = hops.last().is_some_and(|h| h.vertex == lattice.goal());
     let mut s = samples(&lattice, &hops);
     let (last, end) = s[s.len() - 1];
-    if !at_goal && last < q.lookahead {
-        s.push((q.lookahead, end));
+    if !at_goal && last < hold {
+        s.push((hold, end));
     }
     let short = ppide_sipp::shorten(among, &s, at_goal);
     // A last move may end a little past the horizon; the plan is cut there (every round
     // replans long before). Shortening may end it a little before: it holds the end.
     let motion =
         TimedPath::from_samples(short.into_iter().map(|(tau, p)| (q.t + tau, p)).collect())
-            .between(q.t, q.t + q.lookahead)
-            .hold_until(q.t + q.lookahead);
+            .between(q.t, q.t + hold)
+            .hold_until(q.t + hold);
     Some(Planned {
         motion,
         estimate,
@@ -330,6 +365,7 @@ mod tests {
             speed: 3.0,
             lookahead: 4.0,
             route: None,
+            also: &[],
         };
         let p = plan_ahead(&q, &guide, f64::INFINITY).unwrap();
         assert_eq!(p.motion.start(), (0.0, v(2., 20.)));
@@ -350,5 +386,54 @@ mod tests {
             p.motion
         );
         assert!(p.estimate >= 36.0 / 3.0);
+    }
+
+    #[test]
+    fn a_plan_held_through_the_lookout_gets_out_of_what_comes_after_the_lookahead() {
+        // A 10 m block sweeping left at 5 m/s along the robot's line: over the 4 s lookahead
+        // the robot can drive at the goal and still stand clear (the block reaches x = 20 at
+        // t = 4), but wherever that leaves it on the line the block runs it over before t = 8.
+        // Held clear for 8 s, the plan gets off the block's band instead.
+        let ws = Workspace::new(v(0., 0.), v(40., 40.)).unwrap();
+        let square = [v(40., 15.), v(50., 15.), v(50., 25.), v(40., 25.)];
+        let block = Obstacle::Polygon(ppide_geometry::Polygon::new(square.to_vec()).unwrap());
+        let futures = [MovingObstacle::new(
+            block,
+            Motion::new(Trajectory::Linear {
+                velocity: v(-5., 0.),
+            }),
+        )];
+        let needs = Needs {
+            t: 0.0,
+            round: 1.0,
+            by_lead: vec![vec![0.5; 8]],
+        };
+        let world = World::new(ws, Vec::new());
+        let goal = v(38., 20.);
+        let guide = RouteGuide::new(None, goal, &world, 3.0);
+        let q = Ahead {
+            futures: &futures,
+            needs: &needs,
+            workspace: &ws,
+            pos: v(2., 20.),
+            t: 0.0,
+            goal,
+            speed: 3.0,
+            lookahead: 4.0,
+            route: None,
+            also: &[],
+        };
+        let clearance = |m: &TimedPath, t: f64| futures[0].at(t).signed_distance(m.position(t));
+        let ahead = plan_ahead(&q, &guide, f64::INFINITY).unwrap();
+        assert!((0..=400).all(|k| clearance(&ahead.motion, k as f64 * 0.01) >= 0.5));
+        let held = ahead.motion.hold_until(8.0);
+        assert!((400..=800).any(|k| clearance(&held, k as f64 * 0.01) < 0.5));
+        let p = plan_clear_for(&q, &guide, f64::INFINITY, 8.0).unwrap();
+        assert_eq!(p.motion.start(), (0.0, v(2., 20.)));
+        assert_eq!(p.motion.end().0, 8.0);
+        for k in 0..=800 {
+            let t = k as f64 * 0.01;
+            assert!(clearance(&p.motion, t) >= 0.5, "t = {t}: {:?}", p.motion);
+        }
     }
 }

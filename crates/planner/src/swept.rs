@@ -1,7 +1,8 @@
 //! The region an obstacle sweeps between two poses: the swept safety mode's obstacles.
 
 use ppide_geometry::{DVec2, Obstacle, Polygon, Segment, convex_hull};
-use ppide_motion::{MovingObstacle, Pose};
+use ppide_motion::Pose;
+use ppide_sim::Outline;
 
 /// Rotation covered by one intermediate pose of the swept hull. Between two sampled poses a
 /// vertex at distance r from the reference point strays at most r (1 - cos(STEP / 2)) outside
@@ -22,13 +23,13 @@ fn disc_points(c: DVec2, r: f64) -> impl Iterator<Item = DVec2> {
 /// (translation and rotation interpolated linearly): the convex hull of its poses at both ends
 /// and every [`ROTATION_STEP`] of rotation between. Exact for a translating convex polygon or
 /// segment; conservative (larger) for non-convex shapes.
-pub fn swept(o: &MovingObstacle, now: Pose, next: Pose) -> Obstacle {
+pub fn swept(o: &Outline, now: Pose, next: Pose) -> Obstacle {
     swept_through(o, &[now, next])
 }
 
 /// The region swept along a sequence of poses (each step interpolated linearly): the convex
 /// hull of all of them, with intermediate poses every [`ROTATION_STEP`] of rotation.
-pub fn swept_through(o: &MovingObstacle, poses: &[Pose]) -> Obstacle {
+pub fn swept_through(o: &Outline, poses: &[Pose]) -> Obstacle {
     let mut pts = Vec::new();
     for w in poses.windows(2) {
         let (now, next) = (w[0], w[1]);
@@ -68,7 +69,7 @@ pub fn swept_through(o: &MovingObstacle, poses: &[Pose]) -> Obstacle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use ppide_motion::{Motion, Trajectory};
+    use ppide_motion::{Motion, MovingObstacle, Trajectory};
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)
@@ -83,7 +84,7 @@ mod tests {
                 velocity: v(1., 0.),
             }),
         );
-        let region = swept(&o, o.pose(0.0), o.pose(3.0));
+        let region = swept(&Outline::of(&o, false), o.pose(0.0), o.pose(3.0));
         let Obstacle::Polygon(poly) = region else {
             panic!("a parallelogram")
         };
@@ -107,7 +108,8 @@ mod tests {
         );
         // Spinning a billion radians a second: the sweep must not sample every 15 degrees.
         let o = MovingObstacle::new(bar, Motion::new(Trajectory::Static).with_spin(1e9));
-        let Obstacle::Polygon(region) = swept(&o, o.pose(0.0), o.pose(1.0)) else {
+        let Obstacle::Polygon(region) = swept(&Outline::of(&o, false), o.pose(0.0), o.pose(1.0))
+        else {
             panic!("a polygon")
         };
         assert!(region.vertices().len() <= 2 * DISC_SIDES);
@@ -126,7 +128,7 @@ mod tests {
                 velocity: v(1., 0.),
             }),
         );
-        let Obstacle::Segment(s) = swept(&o, o.pose(0.0), o.pose(1.0)) else {
+        let Obstacle::Segment(s) = swept(&Outline::of(&o, false), o.pose(0.0), o.pose(1.0)) else {
             panic!("a segment")
         };
         assert_eq!(*s.ends(), [v(0., 0.), v(3., 0.)]);

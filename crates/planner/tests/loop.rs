@@ -1,10 +1,11 @@
 //! The PPIDE loop end to end on hand-made dynamic scenes.
 
 use ppide_astar::GridAstar;
-use ppide_planner::{Forecast, RunReport, Safety, SimConfig, run};
+use ppide_planner::{Forecast, Safety, SimConfig, run};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::{GenParams, Scenario, generate};
 use ppide_search::{PaperSearch, Planner};
+use ppide_sim::RunReport;
 use std::sync::Arc;
 
 /// Grid A* (the paper's baseline) in the loop, timed mode, default margin.
@@ -117,6 +118,7 @@ fn without_times(mut r: RunReport) -> RunReport {
     r.timings.plan_micros_median = None;
     r.timings.round_micros_median = None;
     r.timings.round_micros_max = None;
+    r.timings.round_micros_p99 = None;
     r.timings.predict_micros = 0.0;
     r
 }
@@ -199,7 +201,7 @@ fn a_receding_trace_holds_the_planned_trajectory_and_the_prediction_sets_and_a_t
 
 #[test]
 fn a_plan_is_judged_round_by_round_as_the_harness_executes_it() {
-    use ppide_planner::{PlanVerdict, TimedPath, judge_plan};
+    use ppide_sim::{PlanVerdict, TimedPath, judge_plan};
     // A wall falling at 4 m/s across x = 20 covers the robot's line y = 50 from t = 2.5 to 12.5.
     let p = scene(
         r#"{"workspace": {"min": [0, 0], "max": [100, 100]}, "start": [5.6, 50], "goal": [25, 50],
@@ -234,4 +236,46 @@ fn a_plan_is_judged_round_by_round_as_the_harness_executes_it() {
     assert_eq!(judge_plan(&at_goal, &stay), PlanVerdict::Clear);
     let (r, _) = run(&at_goal, &SimConfig::ppide(Forecast::Oracle), false);
     assert_eq!((r.result.reached, r.result.rounds), (true, 0));
+}
+
+#[test]
+fn the_controller_decides_from_views_made_by_hand_and_the_oracle_is_no_predictor() {
+    use ppide_motion::Pose;
+    use ppide_sim::{Controller, Mission, View};
+    // The mission of a scene whose one wall moves; the controller is handed views built here,
+    // with poses of our choosing: it needs nothing else, and cannot see the wall's motion.
+    let p = scene(
+        r#"{"workspace": {"min": [0, 0], "max": [100, 100]}, "start": [5, 50], "goal": [95, 50],
+            "obstacles": [{"kind": "segment", "vertices": [[50, 30], [50, 70]],
+                           "motion": {"type": "linear", "velocity": [0, 1]}}]}"#,
+    );
+    let mission = Mission::of(&p);
+    let ar = Forecast::Predictor(PredictorKind::Ar, Settings::default());
+    let mut planner = ppide_planner::RoundPlanner::new(SimConfig::ppide(ar), 1).unwrap();
+    let mut pos = mission.start;
+    for round in 0..3 {
+        let t = round as f64;
+        // The wall as if it stood still, whatever its true motion.
+        let sensed = [Some(Pose {
+            position: v(50., 50.),
+            heading: 0.0,
+        })];
+        let view = View {
+            mission: &mission,
+            round,
+            t,
+            pos,
+            sensed: &sensed,
+        };
+        let d = planner.decide(&view);
+        assert_eq!(d.motion.start(), (t, pos));
+        assert!(d.motion.end().0 <= t + mission.round);
+        pos = d.motion.end().1;
+    }
+    assert!(
+        pos.x > mission.start.x,
+        "it moved towards the goal: {pos:?}"
+    );
+    // The oracle's loop is another type: a real predictor's controller cannot be the oracle.
+    assert!(ppide_planner::RoundPlanner::new(SimConfig::ppide(Forecast::Oracle), 1).is_err());
 }

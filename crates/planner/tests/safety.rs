@@ -3,10 +3,11 @@
 //! collision-free run is always possible at these obstacle speeds and must be found.
 
 use ppide_astar::GridAstar;
-use ppide_planner::{Forecast, RunReport, Safety, SimConfig, run};
+use ppide_planner::{Forecast, Safety, SimConfig, run};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::strategy::config;
 use ppide_scene::{DynamicProblem, GenParams, Scenario, generate};
+use ppide_sim::RunReport;
 use proptest::prelude::*;
 use std::sync::Arc;
 
@@ -303,5 +304,27 @@ fn seed_940433_with_a_disc_robot_arrives() {
         let (r, _) = run(&p, &c, false);
         safe_and_arrived(&r);
         assert!(r.result.rounds <= 50, "{r:?}");
+    }
+}
+
+#[test]
+fn seed_358810_with_a_disc_robot_and_exact_prediction_is_collision_free() {
+    // Table 3's generator, 10 obstacles, radius 0.5, exact prediction: found by 100,000 random
+    // cases of the safety property (#29). Near (60, 43) a static segment and two blocks coming
+    // from the left and from below close a gap. From t = 17 the receding plan toward the goal
+    // had no straight escape from its end, and the timed fallback (straight candidates, a
+    // shorter lookout) drove on into the gap; from where it stood at t = 22 no trajectory stays
+    // clear for 5 s (a 5 cm lattice among the true motions), and it was caught at t = 26.95:
+    // nine contacts, -3.42 m. The way out was back left and round below; a plan held clear
+    // through the lookout now takes it.
+    let mut p = generate(&GenParams::new(10, 50, 358_810).moving(1.5))
+        .unwrap()
+        .validate_dynamic()
+        .unwrap();
+    p.radius = 0.5;
+    for c in both(Forecast::Oracle) {
+        let (r, _) = run(&p, &c, false);
+        safe_and_arrived(&r);
+        assert_eq!(r.result.unsafe_rounds, 0, "{r:?}");
     }
 }

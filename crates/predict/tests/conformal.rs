@@ -1,6 +1,13 @@
 //! The calibrated prediction sets on synthetic series whose errors are known: coverage must
 //! land within [0.93, 0.97] of the 0.95 asked for, whatever the noise does, and the runs are
 //! deterministic. Fixed seeds (ChaCha8), so `cargo test` gives the same result every run.
+//!
+//! ACI's level steps telescope: over T scores its share of misses is within about
+//! |α_T − α| / (γ T) of α, 0.005 for 20,000 scores at γ = 0.01, whatever radii it issues. So
+//! the band alone nearly follows from ACI's update and would pass a broken quantile. What it
+//! does not give is checked too: with γ = 0 (no level feedback) the conformal rank alone must
+//! cover, the radius must be near the true quantile, and the same measurement with a wrong
+//! calibration must fail the band.
 
 use ppide_predict::conformal::{
     Calibrator, Class, ConformalError, ConformalSettings, LeadTally, Pooling, PredictionSets, Prior,
@@ -20,32 +27,61 @@ fn normal(rng: &mut ChaCha8Rng) -> f64 {
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
-/// Feeds a single calibrator `n` scores `score(t)`, each judged against the radius issued
-/// before it; returns the share covered.
-fn run_single(n: usize, mut score: impl FnMut(usize) -> f64) -> f64 {
-    let mut c = Calibrator::new(ALPHA, 1, &Prior::Proportional { per_lead: 1.0 }).unwrap();
-    let mut covered = 0;
+/// Feeds a single calibrator of miscoverage `alpha` and `settings` `n` scores `score(t)`,
+/// each judged against the radius issued before it; returns the share covered and the mean
+/// radius issued after the first twentieth (while the window fills, the prior speaks).
+fn run_calibrator(
+    alpha: f64,
+    settings: ConformalSettings,
+    n: usize,
+    mut score: impl FnMut(usize) -> f64,
+) -> (f64, f64) {
+    let prior = Prior::Proportional { per_lead: 1.0 };
+    let mut c = Calibrator::with_settings(alpha, 1, &prior, settings).unwrap();
+    let (mut covered, mut radius_sum) = (0, 0.0);
+    let warm = n / 20;
     for t in 0..n {
         let issued = c.radius(1);
+        if t >= warm {
+            radius_sum += issued;
+        }
         covered += usize::from(c.observe_error(1, score(t), issued).unwrap());
     }
-    covered as f64 / n as f64
+    (covered as f64 / n as f64, radius_sum / (n - warm) as f64)
+}
+
+/// The default calibrator at α = 0.05: the share covered.
+fn run_single(n: usize, score: impl FnMut(usize) -> f64) -> f64 {
+    run_calibrator(ALPHA, ConformalSettings::default(), n, score).0
+}
+
+fn within_band(coverage: f64) -> bool {
+    coverage >= BAND.0 && coverage <= BAND.1
 }
 
 fn in_band(what: &str, coverage: f64) {
     assert!(
-        coverage >= BAND.0 && coverage <= BAND.1,
+        within_band(coverage),
         "{what}: coverage {coverage:.4} outside [{}, {}]",
         BAND.0,
         BAND.1
     );
 }
 
+/// Rayleigh errors (the distance of a standard normal point in the plane), seeded.
+fn rayleigh(seed: u64) -> impl FnMut(usize) -> f64 {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    move |_| normal(&mut rng).hypot(normal(&mut rng))
+}
+
+/// The quantile at `level` of the Rayleigh errors: P(R > r) = exp(−r²/2).
+fn rayleigh_quantile(level: f64) -> f64 {
+    (-2.0 * (1.0 - level).ln()).sqrt()
+}
+
 #[test]
 fn exchangeable_errors_are_covered_at_one_minus_alpha() {
-    let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let c = run_single(20_000, |_| normal(&mut rng).hypot(normal(&mut rng)));
-    in_band("Rayleigh errors", c);
+    in_band("Rayleigh errors", run_single(20_000, rayleigh(1)));
 }
 
 #[test]
@@ -76,29 +112,67 @@ fn heavy_tails_are_covered() {
 }
 
 #[test]
-fn a_quantile_without_the_conformal_rank_would_fail_the_band() {
-    // The band is a real check: with γ = 0 and the quantile taken one rank too low (what a
-    // calibrator without the +1 of conformal prediction would do), a short window under-covers.
-    let mut rng = ChaCha8Rng::seed_from_u64(4);
-    let mut window: Vec<f64> = Vec::new();
-    let mut covered = 0;
-    let n = 20_000;
-    for _ in 0..n {
-        let e = normal(&mut rng).abs();
-        let mut sorted = window.clone();
-        sorted.sort_by(f64::total_cmp);
-        let rank = (sorted.len() as f64 * (1.0 - ALPHA)).floor() as usize;
-        let issued = sorted.get(rank.saturating_sub(1)).copied().unwrap_or(1.0);
-        covered += usize::from(e <= issued);
-        window.push(e);
-        if window.len() > 19 {
-            window.remove(0);
-        }
+fn split_conformal_covers_exchangeable_errors_by_its_rank_alone() {
+    // γ = 0: the level never moves, so nothing telescopes and nothing corrects a wrong radius;
+    // the coverage is the conformal rank's. At window 19 (the shortest with a set at α =
+    // 0.05) the radius is the 19th smallest of the last 19 errors, which a new exchangeable
+    // error exceeds 1 time in 20.
+    for window in [19, 100] {
+        let settings = ConformalSettings { gamma: 0.0, window };
+        let (c, _) = run_calibrator(ALPHA, settings, 20_000, rayleigh(4));
+        in_band(&format!("split conformal, window {window}"), c);
     }
-    let c = covered as f64 / n as f64;
+}
+
+#[test]
+fn a_wrong_calibration_fails_the_band() {
+    // The same measurement, miscalibrated: each must land outside the band, so the band tells
+    // a right calibrator from a wrong one.
+    let split19 = ConformalSettings {
+        gamma: 0.0,
+        window: 19,
+    };
+    let wrong = [
+        // One rank too low (the 18th of 19: what a quantile without conformal's +1 takes,
+        // ⌊19 × 0.95⌋), the bug the test above would see.
+        ("split conformal one rank low", 0.10, split19),
+        // ACI aiming at the 90% quantile, and at the 98% one.
+        (
+            "ACI at the 90% quantile",
+            0.10,
+            ConformalSettings::default(),
+        ),
+        (
+            "ACI at the 98% quantile",
+            0.02,
+            ConformalSettings::default(),
+        ),
+    ];
+    for (what, alpha, settings) in wrong {
+        let (c, _) = run_calibrator(alpha, settings, 20_000, rayleigh(4));
+        assert!(
+            !within_band(c),
+            "{what}: coverage {c:.4} inside [{}, {}]: the band does not discriminate",
+            BAND.0,
+            BAND.1
+        );
+    }
+}
+
+#[test]
+fn the_radius_is_near_the_true_quantile() {
+    // ACI bounds the share of misses whatever the radii: sets alternating between huge and
+    // empty could meet it. On exchangeable errors a right calibrator's radius is near the
+    // errors' own 95% quantile (the window's sampling noise makes it a few percent larger on
+    // average); one aiming at another quantile is not.
+    let truth = rayleigh_quantile(1.0 - ALPHA);
+    let near = |r: f64| (r / truth - 1.0).abs() < 0.05;
+    let (_, r) = run_calibrator(ALPHA, ConformalSettings::default(), 20_000, rayleigh(1));
+    assert!(near(r), "mean radius {r:.3}, true quantile {truth:.3}");
+    let (_, wrong) = run_calibrator(0.10, ConformalSettings::default(), 20_000, rayleigh(1));
     assert!(
-        c < BAND.0,
-        "the naive quantile covers {c:.4}: the band would not catch it"
+        !near(wrong),
+        "at α = 0.10 the mean radius {wrong:.3} is within 5% of the 95% quantile {truth:.3}"
     );
 }
 
@@ -242,10 +316,38 @@ fn bad_arguments_are_typed_errors() {
     );
     // An absent obstacle's predictions are not looked at.
     assert_eq!(sets.record(0, &short, &[true, false]), Ok(()));
-    assert_eq!(sets.radius(5, 1), 0.0);
-    assert_eq!(sets.radius(0, 4), 0.0);
+    // No set, so no radius: an error naming what is missing, never a radius of 0.
+    assert_eq!(
+        sets.try_radius(5, 1),
+        Err(ConformalError::Obstacle {
+            obstacle: 5,
+            obstacles: 2
+        })
+    );
+    assert_eq!(
+        sets.try_radius(0, 4),
+        Err(ConformalError::Lead { lead: 4, leads: 3 })
+    );
+    assert_eq!(sets.try_radius(0, 3), Ok(sets.radius(0, 3)));
+    assert_eq!(
+        ConformalError::Obstacle {
+            obstacle: 5,
+            obstacles: 2
+        }
+        .to_string(),
+        "obstacle: the sets have 2 obstacles, got index 5"
+    );
     assert_eq!(
         ConformalError::Position { obstacle: 1 }.to_string(),
         "obstacles[1]: position is not finite"
     );
+}
+
+#[test]
+#[should_panic(expected = "the sets have 2 obstacles, got index 2")]
+fn the_radius_of_an_obstacle_without_sets_panics() {
+    let prior = Prior::Proportional { per_lead: 1.0 };
+    PredictionSets::new(2, ALPHA, 3, &prior)
+        .unwrap()
+        .radius(2, 1);
 }

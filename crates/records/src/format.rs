@@ -13,11 +13,12 @@ pub const FORMAT: u32 = 1;
 /// The fields of a run line that are measured compute times: they differ between two runs of
 /// the same scene and are exempt when runs are compared. Every other field is an outcome and
 /// must be identical whichever shard, machine or run computes it.
-pub const TIMING_FIELDS: [&str; 6] = [
+pub const TIMING_FIELDS: [&str; 7] = [
     "plan_micros",
     "plan_micros_median",
     "round_micros_median",
     "round_micros_max",
+    "round_micros_p99",
     "predict_micros",
     "reference_micros",
 ];

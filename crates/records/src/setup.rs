@@ -53,6 +53,13 @@ pub struct BenchSetup {
     pub max_obstacle_speed: f64,
     /// The robot's radius, m.
     pub radius: f64,
+    /// The obstacle speed bound declared over the generator's (`--obstacle-speed-bound`),
+    /// m/s; absent: the generator's own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacle_speed_bound: Option<f64>,
+    /// The guarded mode's contingency rounds (`--contingency-rounds`); absent: the default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contingency_rounds: Option<usize>,
 }
 
 fn default_lookahead() -> f64 {
@@ -86,8 +93,10 @@ impl BenchSetup {
             cell: None,
             reference_cell: None,
             reference_moves: 16,
-            max_obstacle_speed: ppide_planner::bench::SETUP.max_obstacle_speed,
+            max_obstacle_speed: ppide_sim::bench::SETUP.max_obstacle_speed,
             radius: 0.0,
+            obstacle_speed_bound: None,
+            contingency_rounds: None,
         }
     }
 
@@ -119,11 +128,15 @@ impl BenchSetup {
             ("--margin", self.margin),
             ("--cell", self.cell),
             ("--reference-cell", self.reference_cell),
+            ("--obstacle-speed-bound", self.obstacle_speed_bound),
         ];
         for (flag, value) in optional {
             if let Some(v) = value {
                 a.extend([flag.to_string(), v.to_string()]);
             }
+        }
+        if let Some(n) = self.contingency_rounds {
+            a.extend(["--contingency-rounds".to_string(), n.to_string()]);
         }
         if self.smooth {
             a.push("--smooth".to_string());
@@ -186,6 +199,10 @@ impl BenchSetup {
             self.max_obstacle_speed != d.max_obstacle_speed,
             format!("speed{}", self.max_obstacle_speed),
         );
+        let b = self.obstacle_speed_bound.map(|b| format!("bound{b}"));
+        part(b.is_some(), b.unwrap_or_default());
+        let c = self.contingency_rounds.map(|c| format!("contingency{c}"));
+        part(c.is_some(), c.unwrap_or_default());
         part(self.reference, "reference".to_string());
         part(
             true,

@@ -3,7 +3,7 @@
 
 use crate::format::Record;
 use crate::merge::Records;
-use ppide_planner::bench::{BatchRun, Summary, shown};
+use ppide_sim::bench::{BatchRun, Summary, shown};
 use ppide_spacetime::{Comparison, Yardstick, compare_with};
 use std::collections::HashMap;
 

@@ -107,6 +107,7 @@ fn polygon(vertices: Vec<[f64; 2]>) -> ObstacleSpec {
         vertices,
         motion: None,
         present: None,
+        spin_bound: None,
     }
 }
 
@@ -127,6 +128,8 @@ fn finish(
         robot: None,
         round: None,
         time_limit: None,
+        obstacle_speed_bound: None,
+        obstacle_spin_bound: None,
     };
     scenario.validate().map_err(GenError::Invalid)?;
     Ok(scenario)

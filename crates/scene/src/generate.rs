@@ -187,10 +187,13 @@ pub fn star(vertices: usize, size: f64) -> Result<Scenario, GenError> {
             vertices: pts,
             motion: None,
             present: None,
+            spin_bound: None,
         }],
         robot: None,
         round: None,
         time_limit: None,
+        obstacle_speed_bound: None,
+        obstacle_spin_bound: None,
     };
     scenario.validate().map_err(GenError::Invalid)?;
     Ok(scenario)
@@ -220,14 +223,31 @@ fn generate_with(params: &GenParams, segment_share: f64) -> Result<Scenario, Gen
         robot: None,
         round: None,
         time_limit: None,
+        obstacle_speed_bound: None,
+        obstacle_spin_bound: None,
     };
     if let Some(max_speed) = params.max_obstacle_speed {
         add_motions(&mut rng, &mut scenario, &discs, max_speed);
+        let problem = scenario.validate_dynamic().map_err(GenError::Invalid)?;
+        scenario.obstacle_speed_bound = Some(declared_speed(&problem, max_speed));
         scenario.validate_dynamic().map_err(GenError::Invalid)?;
     } else {
         scenario.validate().map_err(GenError::Invalid)?;
     }
     Ok(scenario)
+}
+
+/// The speed bound a generated scene declares, m/s: `max_speed`, or the fastest reference
+/// point of its motions when that is faster (an orbit is drawn about the obstacle's disc, and
+/// its centroid lies off the disc's centre; speeds are rounded to thousandths), rounded up to
+/// centimetres per second.
+fn declared_speed(problem: &crate::DynamicProblem, max_speed: f64) -> f64 {
+    let fastest = problem
+        .obstacles
+        .iter()
+        .map(|o| o.max_reference_speed(0.0, problem.time_limit))
+        .fold(max_speed, f64::max);
+    (fastest * 100.0).ceil() / 100.0
 }
 
 /// A disc: centre and radius.
@@ -401,9 +421,15 @@ fn add_motions(rng: &mut ChaCha8Rng, s: &mut Scenario, discs: &[([f64; 2], f64)]
             // Spin so that no vertex moves faster than max_speed from the spin alone.
             let w = rng.random_range(0.2..1.0) * max_speed / r.max(1e-9);
             m.set_spin(r3(if rng.random_bool(0.5) { w } else { -w }));
+            // The kind's bound: a spinning polygon turns at less than max_speed / r.
+            spec.spin_bound = Some(r3(max_speed / r.max(1e-9)));
         }
         spec.motion = Some(m);
     }
+    // No turning, but for the spinning polygons' own bound; `generate` then raises the speed
+    // to what the motions reach.
+    s.obstacle_speed_bound = Some(max_speed);
+    s.obstacle_spin_bound = Some(0.0);
     s.robot = Some(RobotSpec {
         speed: Some(DEFAULT_SPEED),
         radius: None,
@@ -422,6 +448,7 @@ fn shape(rng: &mut ChaCha8Rng, k: usize, c: [f64; 2], r: f64) -> ObstacleSpec {
             vertices: vec![at(a, r), at(a + std::f64::consts::PI, r)],
             motion: None,
             present: None,
+            spin_bound: None,
         };
     }
     // Angles: k sorted draws with a minimum gap, so the polygon is star-shaped and simple.
@@ -448,6 +475,7 @@ fn shape(rng: &mut ChaCha8Rng, k: usize, c: [f64; 2], r: f64) -> ObstacleSpec {
         vertices,
         motion: None,
         present: None,
+        spin_bound: None,
     }
 }
 

@@ -34,6 +34,14 @@ pub const MAX_ROUNDS: f64 = 10_000.0;
 /// sample.
 pub const MAX_MOVE_PER_ROUND: f64 = 200.0;
 
+/// The largest `obstacle_speed_bound` a scenario may declare, m/s: the fastest a scenario's
+/// obstacles may move in a round of a second ([`MAX_MOVE_PER_ROUND`]).
+pub const MAX_BOUND: f64 = MAX_MOVE_PER_ROUND;
+
+/// The largest `obstacle_spin_bound` a scenario may declare, rad/s: one turn a round of a
+/// tenth of a second is more than any rigid obstacle the loop is meant for.
+pub const MAX_SPIN_BOUND: f64 = 100.0;
+
 /// Checks that every number in `value` (a scenario as JSON) is 0 or within
 /// [`MIN_MAGNITUDE`, `MAX_MAGNITUDE`], naming the first that is not by its field path.
 pub(crate) fn check_numbers(value: &Value) -> Result<(), ScenarioError> {

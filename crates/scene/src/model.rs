@@ -97,6 +97,11 @@ pub struct ObstacleSpec {
     /// leaves).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub present: Option<[f64; 2]>,
+    /// What the robot may assume of this obstacle's turn rate, rad/s, in place of the
+    /// scenario's `obstacle_spin_bound` (a robot that knows its obstacles' kinds: a door
+    /// turns, a person does not turn as a rigid body); only beside `obstacle_speed_bound`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spin_bound: Option<f64>,
 }
 
 /// An obstacle's motion as written in the file: the `type` field picks the variant, and each
@@ -320,6 +325,14 @@ pub struct Scenario {
     /// Simulated time after which a run gives up, seconds (default 600).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub time_limit: Option<f64>,
+    /// What the robot may assume of the obstacles' speed, m/s: without `obstacle_spin_bound`,
+    /// no point of any obstacle moves faster; with it, no reference point does. Absent: the
+    /// robot assumes nothing (the guarded mode then guards nothing).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacle_speed_bound: Option<f64>,
+    /// With `obstacle_speed_bound`: no obstacle turns faster, rad/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacle_spin_bound: Option<f64>,
 }
 
 /// A validated dynamic scenario: moving obstacles and the robot's parameters.
@@ -341,6 +354,10 @@ pub struct DynamicProblem {
     pub round: f64,
     /// The time limit, s.
     pub time_limit: f64,
+    /// Per obstacle, the declared bound on its motion, if any (the robot's knowledge, not the
+    /// truth): the scenario's `obstacle_speed_bound`, with the obstacle's own `spin_bound`
+    /// or else the scenario's `obstacle_spin_bound`.
+    pub bounds: Vec<Option<ppide_motion::SpeedBound>>,
 }
 
 impl DynamicProblem {

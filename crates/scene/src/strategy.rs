@@ -2,8 +2,10 @@
 //!
 //! [`grid_world`] puts every coordinate on a small integer grid, so touching obstacles, shared
 //! vertices, collinear edges and vertex grazes are common: the cases exact predicates exist for.
-//! [`continuous_world`] uses arbitrary real coordinates, where such coincidences have
-//! probability zero, for comparison with sampling oracles.
+//! [`junction_world`] makes those coincidences the rule: walls that share ends, end on each
+//! other's interiors, on polygon edges and on the workspace wall. [`continuous_world`] uses
+//! arbitrary real coordinates, where such coincidences have probability zero, for comparison
+//! with sampling oracles.
 
 use ppide_geometry::{DVec2, Obstacle, Polygon, Segment, Workspace, World};
 use proptest::prelude::*;
@@ -39,6 +41,65 @@ pub fn grid_world(max_obstacles: usize) -> impl Strategy<Value = World> {
         1..=max_obstacles.max(1),
     )
     .prop_map(build)
+}
+
+/// One piece of a [`junction_world`]: where it is anchored and where it goes.
+type Piece = (prop::sample::Index, prop::sample::Index, (i32, i32), u8);
+
+/// Worlds built around junctions on purpose, on the integer grid of [0, 10]: each of one to
+/// `max_pieces` pieces starts at a lattice point of the pieces before it (an end, a corner, or
+/// a grid point of an edge's interior) and is a wall to another such point, a wall to any grid
+/// point, or a right triangle with a corner there. So walls share ends, end on each other's
+/// interiors, on polygon edges and on the workspace wall, and enclose regions.
+pub fn junction_world(max_pieces: usize) -> impl Strategy<Value = World> {
+    let coord = || 0i32..=10;
+    let piece = (
+        any::<prop::sample::Index>(),
+        any::<prop::sample::Index>(),
+        (coord(), coord()),
+        0u8..4,
+    );
+    (
+        (coord(), coord()),
+        proptest::collection::vec(piece, 1..=max_pieces.max(1)),
+    )
+        .prop_map(|(first, pieces)| build(junction_shapes(first, &pieces)))
+}
+
+/// The shapes of a [`junction_world`] whose first anchor is `first`.
+fn junction_shapes(first: (i32, i32), pieces: &[Piece]) -> Vec<Vec<(f64, f64)>> {
+    let mut lattice = vec![first];
+    let mut shapes = Vec::new();
+    for (anchor, other, free, kind) in pieces {
+        let a = lattice[anchor.index(lattice.len())];
+        let shape = match kind {
+            0 => vec![a, lattice[other.index(lattice.len())]],
+            1 | 2 => vec![a, *free],
+            _ => vec![a, *free, (free.0, a.1)],
+        };
+        for (k, &p) in shape.iter().enumerate() {
+            lattice.extend(lattice_points(p, shape[(k + 1) % shape.len()]));
+        }
+        let to_f64 = |&(x, y): &(i32, i32)| (f64::from(x), f64::from(y));
+        shapes.push(shape.iter().map(to_f64).collect());
+    }
+    shapes
+}
+
+/// The grid points of the segment ab, a included, b excluded (none when a = b).
+fn lattice_points(a: (i32, i32), b: (i32, i32)) -> impl Iterator<Item = (i32, i32)> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let steps = gcd(dx.abs(), dy.abs());
+    let (sx, sy) = if steps == 0 {
+        (0, 0)
+    } else {
+        (dx / steps, dy / steps)
+    };
+    (0..steps).map(move |k| (a.0 + k * sx, a.1 + k * sy))
+}
+
+fn gcd(a: i32, b: i32) -> i32 {
+    if b == 0 { a } else { gcd(b, a % b) }
 }
 
 /// A point on the half-integer grid of [0, 10]: on vertices, edges and in between.

@@ -24,10 +24,12 @@ proptest! {
             workspace: WorkspaceSpec { min: start, max: goal },
             start,
             goal,
-            obstacles: vec![ObstacleSpec { kind: ShapeKind::Polygon, vertices, motion: None, present: None }],
+            obstacles: vec![ObstacleSpec { kind: ShapeKind::Polygon, vertices, motion: None, present: None, spin_bound: None }],
             robot: None,
             round: Some(round),
             time_limit: None,
+            obstacle_speed_bound: None,
+            obstacle_spin_bound: None,
         };
         let back = Scenario::from_json(&s.to_json()).unwrap();
         let bits = |s: &Scenario| -> Vec<u64> {

@@ -246,3 +246,34 @@ fn shortcut_cannot_join_slides_on_opposite_sides() {
     assert!(w.path_defect(&naive).is_some());
     check_all(&w, v(8., 5.5), v(1., 9.5));
 }
+
+#[test]
+fn junction_on_a_wall_interior_is_not_crossed() {
+    // Issue #28 item 3 (proptest, 100,000 cases): the long wall (9,0)-(0,6) runs from the
+    // bottom wall to the left one and seals the start's corner; two short walls end at (3,4)
+    // on its interior. Both paths the paper's search returned crossed the long wall at (3,4):
+    // one slid along it to the workspace wall and came back on its other side, the other
+    // turned through (3,4) with the turn hidden behind a repeated vertex.
+    let w = World::new(
+        Workspace::new(v(0., 0.), v(10., 10.)).unwrap(),
+        vec![
+            seg((4., 4.), (3., 4.)),
+            seg((9., 0.), (0., 6.)),
+            seg((3., 4.), (0., 0.)),
+        ],
+    );
+    let (p, q) = (v(1.5, 3.5), v(6.5, 5.));
+    let slide_back = [p, v(3., 4.), v(0., 6.), v(3., 4.), q];
+    assert!(slide_back.windows(2).all(|l| w.reach(l[0], l[1])));
+    assert!(w.path_defect(&slide_back).is_some());
+    let repeated = [p, v(3., 4.), v(3., 4.), q];
+    assert!(w.path_defect(&repeated).is_some());
+    assert_eq!(Visgraph.plan(&w, p, q), Err(PlanError::NoPath));
+    for smooth in [false, true] {
+        assert_eq!(
+            PaperSearch { smooth }.plan(&w, p, q),
+            Err(PlanError::NoPath),
+            "smooth: {smooth}"
+        );
+    }
+}

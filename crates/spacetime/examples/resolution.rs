@@ -11,8 +11,8 @@
 //! 4. Table 3's scenes (seeds 1..100, 10 and 50 obstacles): the travel time at each setting
 //!    against the finest (0.125 m, 16 moves, shortened), whose optimum is unknown.
 
-use ppide_planner::bench::{SETUP, scene};
 use ppide_scene::{DynamicProblem, Scenario};
+use ppide_sim::bench::{SETUP, scene};
 use ppide_spacetime::{CLEARANCE_SLACK, Moves, ReferenceSettings, plan};
 use rayon::prelude::*;
 

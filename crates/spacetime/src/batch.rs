@@ -3,9 +3,9 @@
 //! avoided.
 
 use crate::{ReferenceRun, ReferenceSettings, reference_run_with};
-use ppide_planner::bench::{BatchRun, Setup, scene};
-use ppide_planner::median;
 use ppide_scene::GenError;
+use ppide_sim::bench::{BatchRun, Setup, scene};
+use ppide_sim::median;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -46,7 +46,7 @@ pub struct Yardstick {
     pub avoidable: bool,
 }
 
-/// The reference on the scenes of `ppide_planner::bench::batch` (seeds `seed..seed + sims`),
+/// The reference on the scenes of `ppide_sim::bench::batch` (seeds `seed..seed + sims`),
 /// in parallel; `tick` is called after each run.
 pub fn reference_batch(
     sims: u64,
@@ -133,7 +133,7 @@ pub fn compare_with(runs: &[BatchRun], yardstick: impl Fn(u64) -> Option<Yardsti
     }
     ratios.sort_by(f64::total_cmp);
     c.compared = ratios.len();
-    c.mean_time_ratio = ppide_planner::bench::mean(ratios.iter().copied());
+    c.mean_time_ratio = ppide_sim::bench::mean(ratios.iter().copied());
     c.median_time_ratio = median(&ratios);
     c
 }

@@ -3,16 +3,19 @@
 //! and traced exactly like PPIDE's.
 
 use crate::{NoTrajectory, ReferencePlan, ReferenceSettings, plan};
-use ppide_geometry::DVec2;
-use ppide_planner::{
-    Controller, Decision, RoundRecord, RunReport, RunSetup, TimedPath, Trace, run_with,
-};
 use ppide_scene::DynamicProblem;
+use ppide_sim::{
+    Decision, Mission, Oracle, OracleController, RoundRecord, RunReport, RunSetup, Sensing,
+    TimedPath, Trace, View, run_with_oracle,
+};
 use serde::Serialize;
 use std::time::Instant;
 
-/// The controller: one per run. Without a trajectory it stands still and says the run is
-/// hopeless, so the harness stops after one round (`reached` false).
+/// The controller: one per run, the one controller given the whole truth, by its type: it is
+/// built from the [`DynamicProblem`] itself (it plans before the first round, knowing every
+/// obstacle's future) and is an [`OracleController`]. Without a trajectory it stands still and
+/// reports no route (`reached` false at the time limit, or earlier where the simulator finds
+/// the goal can never be reached).
 pub struct Reference {
     outcome: Result<ReferencePlan, NoTrajectory>,
     margin: f64,
@@ -44,22 +47,23 @@ impl Reference {
     }
 }
 
-impl Controller for Reference {
-    fn setup(&self, problem: &DynamicProblem) -> RunSetup {
+impl OracleController for Reference {
+    fn setup(&self, mission: &Mission) -> RunSetup {
         RunSetup {
             planner: crate::REFERENCE_PLANNER.into(),
             // It knows the future, senses nothing and plans once: no predictor, no safety mode
             // (its motion is checked at every instant against the true trajectories), no noise.
             predictor: None,
             safety: None,
-            radius: problem.radius,
+            radius: mission.radius,
             margin: self.margin,
             sensor_noise: None,
         }
     }
 
-    fn decide(&mut self, problem: &DynamicProblem, t: f64, pos: DVec2) -> Decision {
-        let end = t + problem.round;
+    fn decide(&mut self, view: &View, oracle: &Oracle) -> Decision {
+        let (t, pos, goal) = (view.t, view.pos, view.mission.goal);
+        let end = t + view.mission.round;
         let micros = if self.rounds == 0 {
             self.plan_micros
         } else {
@@ -72,7 +76,7 @@ impl Controller for Reference {
                 let mut path = vec![pos];
                 path.extend(s.iter().filter(|x| x.0 > t).map(|x| x.1));
                 path.dedup();
-                (p.motion.round_of(problem.goal, t, pos, end), path)
+                (p.motion.round_of(goal, t, pos, end), path)
             }
             Err(_) => (TimedPath::wait(pos, t, end), Vec::new()),
         };
@@ -80,8 +84,8 @@ impl Controller for Reference {
             motion,
             record: RoundRecord {
                 // It knows the future: its "prediction" is the truth.
-                predicted_poses: problem
-                    .obstacles
+                predicted_poses: oracle
+                    .obstacles()
                     .iter()
                     .map(|o| o.present_at(t).then(|| o.pose(end)))
                     .collect(),
@@ -90,13 +94,14 @@ impl Controller for Reference {
                 planned: Vec::new(),
                 sets: Vec::new(),
             },
-            hopeless: self.outcome.is_err(),
+            no_route: self.outcome.is_err(),
             plan_micros: micros,
             round_micros: micros,
             predict_micros: 0.0,
             swept_fallbacks: 0,
             implausible_predictions: 0,
             unsafe_round: false,
+            unguarded_round: false,
             self_check_failed: false,
         }
     }
@@ -139,7 +144,8 @@ pub fn reference_run_with(
     trace: bool,
 ) -> (ReferenceRun, Option<Trace>) {
     let mut controller = Reference::new(problem, settings);
-    let (report, trace) = run_with(problem, &mut controller, trace);
+    // It senses nothing: it knows.
+    let (report, trace) = run_with_oracle(problem, &Sensing::EXACT, &mut controller, trace);
     let outcome = controller.outcome();
     let run = ReferenceRun {
         report,

@@ -4,7 +4,7 @@
 //! Like the oracle predictor, it is a reference and not a real-time method: it reads every
 //! obstacle's motion from the scenario, plans the whole trajectory before the first round
 //! ([`plan`]), and then replays it round by round in the same harness as the other planners
-//! ([`Reference`], a `ppide_planner::Controller`), so that its motion is executed, judged and
+//! ([`Reference`], a `ppide_sim::OracleController`), so that its motion is executed, judged and
 //! traced exactly like theirs.
 //!
 //! The search is safe interval path planning (SIPP, Phillips and Likhachev 2011) on a lattice
@@ -59,8 +59,8 @@ pub use controller::{Reference, ReferenceRun, reference_run, reference_run_with}
 pub use ppide_sipp::Moves;
 
 use ppide_geometry::Workspace;
-use ppide_planner::{PlanVerdict, TimedPath, judge_plan};
 use ppide_scene::DynamicProblem;
+use ppide_sim::{PlanVerdict, TimedPath, judge_plan};
 use ppide_sipp::{Among, Bounds, Field, FieldFrame, Hop, Lattice, Need, Target};
 use serde::Serialize;
 use std::fmt;
@@ -73,7 +73,7 @@ pub const REFERENCE_PLANNER: &str = "spacetime";
 /// Clearance kept beyond the robot's radius and margin, m: the judge sub-steps motions that are
 /// not uniform translations in steps of `SUBSTEP_MOVE` and may misjudge a graze closer than
 /// that; keeping this much more makes its verdict certain.
-pub const CLEARANCE_SLACK: f64 = ppide_planner::SUBSTEP_MOVE;
+pub const CLEARANCE_SLACK: f64 = ppide_sim::SUBSTEP_MOVE;
 
 /// The default lattice: this many cells along the workspace's longer side (0.25 m on 100 m).
 pub const DEFAULT_CELLS_PER_SIDE: f64 = 400.0;

@@ -3,9 +3,10 @@
 
 use ppide_astar::GridAstar;
 use ppide_geometry::DVec2;
-use ppide_planner::judge::judge;
-use ppide_planner::{Forecast, SimConfig, TimedPath, run};
+use ppide_planner::{Forecast, SimConfig, run};
 use ppide_scene::{DynamicProblem, GenParams, Scenario, generate};
+use ppide_sim::TimedPath;
+use ppide_sim::judge::judge;
 use ppide_spacetime::{
     Moves, NoTrajectory, ReferenceSettings, plan, reference_run, reference_run_with,
 };

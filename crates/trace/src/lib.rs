@@ -47,15 +47,21 @@ pub enum Safety {
     /// guided by the static route beyond), check that trajectory as `timed` checks its
     /// candidates, and fall back to them when it fails (the default).
     Receding,
+    /// As `receding`, and the round's committed motion must also stay out of every obstacle's
+    /// reachable set under the scenario's declared speed bound, and end where a contingency
+    /// stays out of them for the next rounds (docs/dynamic.md, "The guarded mode"). Without a
+    /// declared bound it is `receding`.
+    Guarded,
 }
 
 impl Safety {
     /// Every mode, in a fixed order.
-    pub const ALL: [Safety; 4] = [
+    pub const ALL: [Safety; 5] = [
         Safety::Snapshot,
         Safety::Swept,
         Safety::Timed,
         Safety::Receding,
+        Safety::Guarded,
     ];
 
     /// The mode's name.
@@ -65,13 +71,19 @@ impl Safety {
             Safety::Swept => "swept",
             Safety::Timed => "timed",
             Safety::Receding => "receding",
+            Safety::Guarded => "guarded",
         }
     }
 
     /// Whether the mode checks motions against the predicted trajectories in time (`timed`
     /// and `receding`), rather than following the plan (the paper's modes).
     pub fn checks_in_time(self) -> bool {
-        matches!(self, Safety::Timed | Safety::Receding)
+        matches!(self, Safety::Timed | Safety::Receding | Safety::Guarded)
+    }
+
+    /// Whether the mode plans the next seconds in space-time (`receding` and `guarded`).
+    pub fn plans_ahead(self) -> bool {
+        matches!(self, Safety::Receding | Safety::Guarded)
     }
 }
 
@@ -89,7 +101,7 @@ impl fmt::Display for UnknownSafety {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "unknown safety mode `{}`; one of snapshot, swept, timed, receding",
+            "unknown safety mode `{}`; one of snapshot, swept, timed, receding, guarded",
             self.0
         )
     }
@@ -218,6 +230,28 @@ pub enum Violation {
         /// The round (0-based).
         round: usize,
     },
+    /// The motion has fewer than two samples: it does not say where the robot is at the
+    /// round's end.
+    TooFewSamples {
+        /// The round (0-based).
+        round: usize,
+    },
+    /// The motion has more samples than the harness judges in a round
+    /// (`ppide_sim::MAX_MOTION_SAMPLES`).
+    TooManySamples {
+        /// The round (0-based).
+        round: usize,
+        /// How many it has.
+        samples: usize,
+    },
+    /// The moves' excess over v0, each within the rounding slack, adds up past it by this
+    /// sample: the slack chained into a jump.
+    SlackChained {
+        /// The round (0-based).
+        round: usize,
+        /// The sample's index.
+        sample: usize,
+    },
 }
 
 impl fmt::Display for Violation {
@@ -253,6 +287,17 @@ impl fmt::Display for Violation {
             Violation::EndsAfterRound { round } => {
                 write!(f, "round {round}: the motion ends after the round")
             }
+            Violation::TooFewSamples { round } => {
+                write!(f, "round {round}: the motion has fewer than two samples")
+            }
+            Violation::TooManySamples { round, samples } => write!(
+                f,
+                "round {round}: the motion has {samples} samples, more than the harness judges"
+            ),
+            Violation::SlackChained { round, sample } => write!(
+                f,
+                "round {round}: by sample {sample} the moves exceed v0 by more than the rounding slack"
+            ),
         }
     }
 }

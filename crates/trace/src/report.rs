@@ -63,6 +63,21 @@ pub struct RunResult {
     pub rounds: usize,
     /// Rounds the robot stood still for the whole round.
     pub waits: usize,
+    /// Rounds whose motion ended before the round did, short of the goal: the harness held
+    /// the robot still for the rest of the round and judged that too. Absent when none.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub held_rounds: usize,
+    /// Rounds whose committed motion (the `guarded` mode's) found no way out of the obstacles'
+    /// reachable sets under the declared bound, so the best prediction-safe motion ran
+    /// unguarded. Absent when none.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub unguarded_rounds: usize,
+    /// (round, obstacle) pairs in which the obstacle moved faster than the scenario's declared
+    /// `obstacle_speed_bound` (or turned faster than its `obstacle_spin_bound`): a broken
+    /// assumption, not a planner failure, but the guarded mode's guarantee does not hold there.
+    /// Absent when none.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub bound_violations: usize,
     /// Rounds in which no candidate motion was predicted safe over the horizon (timed mode),
     /// so the one with the longest predicted time to contact ran.
     pub unsafe_rounds: usize,
@@ -106,6 +121,11 @@ pub struct RunTimings {
     /// `plan_micros_median`; records made before this field existed read as `None`).
     #[serde(default)]
     pub round_micros_max: Option<f64>,
+    /// The 99th percentile of the rounds' planning plus choosing the motion (nearest rank), µs
+    /// (`None` as `round_micros_max`): what a controller's period must fit but for one round
+    /// in a hundred.
+    #[serde(default)]
+    pub round_micros_p99: Option<f64>,
     /// Prediction compute time over all rounds, µs.
     pub predict_micros: f64,
 }
@@ -123,6 +143,11 @@ pub struct RunReport {
     /// What it cost.
     #[serde(flatten)]
     pub timings: RunTimings,
+}
+
+/// Whether a count is zero (a field absent from the JSON line when it is).
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 #[cfg(test)]
@@ -149,6 +174,9 @@ mod tests {
                 min_clearance: Some(-0.25),
                 rounds: 40,
                 waits: 2,
+                held_rounds: 0,
+                unguarded_rounds: 0,
+                bound_violations: 0,
                 unsafe_rounds: 0,
                 swept_fallbacks: 3,
                 implausible_predictions: 0,
@@ -168,6 +196,7 @@ mod tests {
                 plan_micros_median: Some(20.0),
                 round_micros_median: Some(30.0),
                 round_micros_max: Some(90.0),
+                round_micros_p99: Some(85.0),
                 predict_micros: 10.0,
             },
         }

@@ -588,7 +588,7 @@ pub fn replay_html(
     check_trace(trace, None)?;
     let (min, max) = (v2(trace.workspace[0]), v2(trace.workspace[1]));
     let f = Frame::new(min, max, 720.0, 60.0, 20.0);
-    let swept_key = if trace.setup.safety == Some(Safety::Receding) {
+    let swept_key = if trace.setup.safety.is_some_and(Safety::plans_ahead) {
         r#"<span style="color:#E69F00">▨ regions the route is planned against (each obstacle where it is predicted at the lookahead's end, grown)</span>"#
     } else if trace.rounds.iter().any(|r| r.regions.is_some()) {
         r#"<span style="color:#E69F00">▨ regions planned against (swept, grown by radius and margin)</span>"#

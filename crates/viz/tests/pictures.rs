@@ -1,9 +1,10 @@
 //! The pictures parse as XML, hold what they should, and stay small.
 
 use ppide_geometry::{DVec2, Obstacle, Polygon, Segment, Workspace, World};
-use ppide_planner::{Forecast, RunSetup, Safety, SimConfig, Trace, TraceRound, run};
+use ppide_planner::{Forecast, Safety, SimConfig, run};
 use ppide_scene::Scenario;
 use ppide_search::{PaperSearch, Planner, Visgraph};
+use ppide_sim::{RunSetup, Trace, TraceRound};
 use ppide_viz::{
     DiscRobot, PlannedPath, TraceError, TraceScenario, check_trace, disc_plan_svg, outcome_text,
     plan_svg, replay_html, strip_svg,
@@ -80,7 +81,7 @@ fn plan_svg_of_the_small_scene_matches_the_golden_file() {
     assert_eq!(svg, want, "plan SVG changed: review, then UPDATE_GOLDEN=1");
 }
 
-fn default_run(safety: Safety) -> (ppide_planner::RunReport, Trace) {
+fn default_run(safety: Safety) -> (ppide_sim::RunReport, Trace) {
     let s = Scenario::from_json(include_str!("../../cli/src/default_dynamic.json")).unwrap();
     let p = s.validate_dynamic().unwrap();
     let cfg = SimConfig::ppide(Forecast::Predictor(

@@ -21,6 +21,42 @@ pub(super) fn pair(ade: f64, fde: f64) -> String {
     format!("{} / {}", num(ade), num(fde))
 }
 
+/// A score as printed, read back (NaN for "n/a").
+pub(super) fn printed(x: f64) -> f64 {
+    num(x).parse().unwrap_or(f64::NAN)
+}
+
+/// A method's scores as a table prints them (each figure at its printed precision, NaN for
+/// "n/a"): per benchmark ADE / FDE, their average, the average of the medians.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scores {
+    /// The method's label.
+    pub label: String,
+    /// Per benchmark, in [`BENCHMARKS`] order.
+    pub cells: Vec<(f64, f64)>,
+    /// The average over the benchmarks.
+    pub average: (f64, f64),
+    /// The average over the benchmarks of the median window's scores.
+    pub median: (f64, f64),
+}
+
+impl Scores {
+    /// A measured row's figures as printed.
+    pub fn of(r: &Row) -> Scores {
+        let both = |a: f64, f: f64| (printed(a), printed(f));
+        Scores {
+            label: r.method.label(),
+            cells: r.evals.iter().map(|e| both(e.ade, e.fde)).collect(),
+            average: both(r.ade(), r.fde()),
+            median: both(r.average(|e| e.median_ade), r.average(|e| e.median_fde)),
+        }
+    }
+
+    fn pair(&self) -> String {
+        pair(self.average.0, self.average.1)
+    }
+}
+
 pub(super) fn header(out: &mut String, first: &str, extra: &[&str]) {
     let names: Vec<&str> = BENCHMARKS.iter().map(|b| b.0).collect();
     let mut cells = vec![first];
@@ -33,19 +69,23 @@ pub(super) fn header(out: &mut String, first: &str, extra: &[&str]) {
 }
 
 /// The ADE / FDE table of some rows (per benchmark, the average, the average of the medians).
-pub(super) fn score_table(out: &mut String, rows: &[Row]) {
+pub(super) fn score_table(out: &mut String, rows: &[Scores]) {
     header(out, "method", &["median (average)"]);
     for r in rows {
-        let cells: Vec<String> = r.evals.iter().map(|e| pair(e.ade, e.fde)).collect();
+        let cells: Vec<String> = r.cells.iter().map(|&(a, f)| pair(a, f)).collect();
         let _ = writeln!(
             out,
             "| {} | {} | **{}** | {} |",
-            r.method.label(),
+            r.label,
             cells.join(" | "),
-            pair(r.ade(), r.fde()),
-            pair(r.average(|e| e.median_ade), r.average(|e| e.median_fde))
+            r.pair(),
+            pair(r.median.0, r.median.1)
         );
     }
+}
+
+pub(super) fn scores(rows: &[Row]) -> Vec<Scores> {
+    rows.iter().map(Scores::of).collect()
 }
 
 /// The fast part: everything but AR, RBF, BP and the fit times. Returns the markdown and the
@@ -78,7 +118,9 @@ pub(super) fn intro_and_protocol(out: &mut String, data: &[Benchmark]) {
          slow section at the end, or the picture, is stale; `cargo test` checks the same but \
          for the AR and RBF section (slow in a debug build). The slow section holds the BP rows \
          and every fit time: BP takes minutes, and times differ from run to run, so only the \
-         full run rewrites it. Our numbers are what the code computes; the published ones stand \
+         full run rewrites it; both checks read it back (each average must be its benchmarks' \
+         mean, the verdict must follow from the figures), and `cargo test` reads back the AR and \
+         RBF section likewise. Our numbers are what the code computes; the published ones stand \
          beside them, unchanged.\n\n",
     );
     out.push_str("## Protocol\n\n");
@@ -157,7 +199,7 @@ pub(super) fn kinematic_baselines(out: &mut String, rows: &[Row]) {
          AR and the RBF network follow below, the BP network in the slow section at the \
          end.\n\n",
     );
-    score_table(out, rows);
+    score_table(out, &scores(rows));
     out.push_str(
         "\nNot listed because they are identities: `last` on increments is `cv`, `cv` on \
          increments is `ca`.\n",
@@ -225,7 +267,7 @@ pub(super) fn history_sweep(out: &mut String, histories: &[Row], cv: &Row) {
         "`linear` on the last k observed frames: k = 2 is `cv`, k = 8 is `linear`. A longer \
          fit averages the annotation noise out of the velocity but lags behind turns.\n\n",
     );
-    score_table(out, histories);
+    score_table(out, &scores(histories));
     let loo = leave_one_out(histories);
     let ks: Vec<String> = loo
         .iter()
@@ -249,18 +291,19 @@ pub(super) fn history_sweep(out: &mut String, histories: &[Row], cv: &Row) {
 /// The AR and RBF section. Returns the markdown and the rows.
 pub fn medium_markdown(data: &[Benchmark], progress: &dyn Fn(&str)) -> (String, Vec<Row>) {
     let rows = run(&medium_methods(), data, progress);
-    let mut out = String::new();
-    out.push_str(
-        "## AR and the RBF network
+    (medium_text(&scores(&rows)), rows)
+}
 
-",
-    );
+/// The AR and RBF section's text, given its rows.
+pub fn medium_text(rows: &[Scores]) -> String {
+    let mut out = String::new();
+    out.push_str("## AR and the RBF network\n\n");
     out.push_str(
         "AR(2) with an intercept (least squares) and the paper's RBF network (newrbe, SPREAD = \
          1) in both framings: *time* (input: the frame number, target: the value) or *window w* \
          (input: the last w values), on positions or increments.\n\n",
     );
-    score_table(&mut out, &rows);
+    score_table(&mut out, rows);
     out.push_str(
         "\nAR and the RBF network on windows diverge on part of the windows, and those dominate \
          their means (the medians show the typical window). The UCY tracks are interpolated \
@@ -273,62 +316,79 @@ pub fn medium_markdown(data: &[Benchmark], progress: &dyn Fn(&str)) -> (String, 
          its output is kilometres off. AR(2) is exact on the paper's noise-free motions \
          (docs/tables.md); on real walkers neither is usable as it stands.\n",
     );
-    (out, rows)
+    out
 }
 
-/// The slow section: the BP rows, the verdict, and every method's fit time.
+/// The slow section: the BP rows, the verdict, and every method's fit time. `fast`: the
+/// rows before it (the fast methods, the history sweep, AR and RBF).
 pub fn slow_markdown(fast: &[Row], slow: &[Row]) -> String {
+    let micros: Vec<f64> = fast
+        .iter()
+        .chain(slow)
+        .map(Row::micros_per_window)
+        .collect();
+    slow_text(&scores(fast), &scores(slow), &micros)
+}
+
+/// The slow section's text from the figures it prints: the rows before it, the BP rows,
+/// and the fit time of each (those rows, then BP's), µs per window. The verdict is decided
+/// on the figures as printed, so that it follows from them.
+pub fn slow_text(before: &[Scores], bp: &[Scores], micros: &[f64]) -> String {
     let mut out = String::new();
     out.push_str("## The BP network\n\n");
     out.push_str(
         "The paper's network (r-6-6-1, trainlm, seed 1), trained on each window's 8 \
          observations of each coordinate:\n\n",
     );
-    score_table(&mut out, slow);
-    let all: Vec<&Row> = fast.iter().chain(slow).collect();
-    verdict(&mut out, &all, &fast[0]);
+    score_table(&mut out, bp);
+    let all: Vec<&Scores> = before.iter().chain(bp).collect();
+    if let Some(cv) = before.first() {
+        verdict(&mut out, &all, cv);
+    }
     increments_note(&mut out, &all);
-    fit_times(&mut out, &all);
+    fit_times(&mut out, &all, micros);
     out
 }
 
 /// The best methods, and which beat constant velocity (`cv`).
-pub(super) fn verdict(out: &mut String, all: &[&Row], cv: &Row) {
+pub(super) fn verdict(out: &mut String, all: &[&Scores], cv: &Scores) {
+    let ade = |r: &Scores| r.average.0;
+    let fde = |r: &Scores| r.average.1;
     let best_ade = all
         .iter()
-        .min_by(|a, b| a.ade().total_cmp(&b.ade()))
-        .expect("rows");
+        .min_by(|a, b| ade(a).total_cmp(&ade(b)))
+        .unwrap_or(&cv);
     let best_fde = all
         .iter()
-        .min_by(|a, b| a.fde().total_cmp(&b.fde()))
-        .expect("rows");
-    let listed = |keep: &dyn Fn(&Row) -> bool| -> Vec<String> {
+        .min_by(|a, b| fde(a).total_cmp(&fde(b)))
+        .unwrap_or(&cv);
+    let listed = |keep: &dyn Fn(&Scores) -> bool| -> Vec<String> {
         all.iter()
             .filter(|r| keep(r))
-            .map(|r| format!("{} ({})", r.method.label(), pair(r.ade(), r.fde())))
+            .map(|r| format!("{} ({})", r.label, r.pair()))
             .collect()
     };
-    let (a, f) = (cv.ade(), cv.fde());
-    let beating = listed(&|r| r.ade() < a && r.fde() < f);
-    let one = listed(&|r| (r.ade() < a) != (r.fde() < f));
+    let (a, f) = cv.average;
+    let beating = listed(&|r| ade(r) < a && fde(r) < f);
+    let one = listed(&|r| (ade(r) < a) != (fde(r) < f));
     out.push_str("\n## Verdict\n\n");
     let _ = writeln!(
         out,
         "Averages over the five benchmarks, ADE / FDE in metres. Lowest ADE: {} ({}); lowest \
          FDE: {} ({}). {} {}",
-        best_ade.method.label(),
-        pair(best_ade.ade(), best_ade.fde()),
-        best_fde.method.label(),
-        pair(best_fde.ade(), best_fde.fde()),
+        best_ade.label,
+        best_ade.pair(),
+        best_fde.label,
+        best_fde.pair(),
         if beating.is_empty() {
             format!(
                 "No online predictor of ours beats constant velocity ({}) on both.",
-                pair(a, f)
+                cv.pair()
             )
         } else {
             format!(
                 "Beating constant velocity ({}) on both: {}.",
-                pair(a, f),
+                cv.pair(),
                 beating.join("; ")
             )
         },
@@ -341,8 +401,8 @@ pub(super) fn verdict(out: &mut String, all: &[&Row], cv: &Row) {
 }
 
 /// What increments do for the networks.
-pub(super) fn increments_note(out: &mut String, all: &[&Row]) {
-    let by_label = |label: &str| all.iter().find(|r| r.method.label() == label);
+pub(super) fn increments_note(out: &mut String, all: &[&Scores]) {
+    let by_label = |label: &str| all.iter().find(|r| r.label == label);
     for kind in ["bp", "rbf"] {
         if let (Some(p), Some(i)) = (
             by_label(&format!("{kind} (time, positions)")),
@@ -356,15 +416,15 @@ pub(super) fn increments_note(out: &mut String, all: &[&Row]) {
                 } else {
                     " "
                 },
-                pair(i.ade(), i.fde()),
-                pair(p.ade(), p.fde())
+                i.pair(),
+                p.pair()
             );
         }
     }
 }
 
 /// Every method's fit time (measured, not checked).
-pub(super) fn fit_times(out: &mut String, all: &[&Row]) {
+pub(super) fn fit_times(out: &mut String, all: &[&Scores], micros: &[f64]) {
     out.push_str("\n\n");
     out.push_str("## Fit time\n\n");
     out.push_str(
@@ -372,12 +432,7 @@ pub(super) fn fit_times(out: &mut String, all: &[&Row]) {
          windows of the five benchmarks, one thread, release build, measured by the run that \
          wrote this section (machine-dependent and not checked).\n\n| method | µs per window |\n|---|---|\n",
     );
-    for r in all {
-        let _ = writeln!(
-            out,
-            "| {} | {:.1} |",
-            r.method.label(),
-            r.micros_per_window()
-        );
+    for (r, us) in all.iter().zip(micros) {
+        let _ = writeln!(out, "| {} | {us:.1} |", r.label);
     }
 }

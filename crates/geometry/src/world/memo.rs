@@ -4,7 +4,7 @@
 use super::World;
 use super::path::PathFacts;
 use super::query::LegProfile;
-use crate::junction::{Junction, Sides};
+use crate::junction::{Junction, Passage};
 use glam::DVec2;
 use std::collections::HashMap;
 
@@ -55,12 +55,12 @@ impl PathFacts for Memoised<'_> {
             .entry(key2(p, q))
             .or_insert_with(|| w.leg_profile(p, q))
     }
-    fn sides(&mut self, _: usize, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
+    fn passage(&mut self, _: usize, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Passage {
         let w = self.0;
         self.1
             .junctions
             .entry(key1(x))
             .or_insert_with(|| w.junction(x))
-            .sides(from, to)
+            .passage(from, to)
     }
 }

@@ -88,6 +88,13 @@ pub enum ConformalError {
     /// A prior radius (for this lead, from 1) is negative or not finite, or the prior gives
     /// no radius for it.
     Prior(usize),
+    /// An obstacle index the sets were not built for.
+    Obstacle {
+        /// The index asked for.
+        obstacle: usize,
+        /// The number of obstacles.
+        obstacles: usize,
+    },
     /// A lead outside 1..=leads.
     Lead {
         /// The lead asked for.
@@ -134,6 +141,13 @@ impl fmt::Display for ConformalError {
             ConformalError::Prior(k) => {
                 write!(f, "prior[{k}]: must be a finite radius of 0 or more")
             }
+            ConformalError::Obstacle {
+                obstacle,
+                obstacles,
+            } => write!(
+                f,
+                "obstacle: the sets have {obstacles} obstacles, got index {obstacle}"
+            ),
             ConformalError::Lead { lead, leads } => {
                 write!(f, "lead: must be 1 to {leads}, got {lead}")
             }
@@ -258,8 +272,8 @@ impl Window {
         self.nth(self.sorted.len().div_ceil(2))
     }
 
-    fn largest(&self) -> f64 {
-        self.sorted.last().copied().unwrap_or(0.0)
+    fn largest(&self) -> Option<f64> {
+        self.sorted.last().copied()
     }
 
     fn clear(&mut self) {
@@ -335,20 +349,33 @@ impl Calibrator {
             .ok_or(ConformalError::Lead { lead, leads })
     }
 
-    /// The radius of the prediction set `lead` rounds ahead (1..=leads; 0 outside).
+    /// The radius of the prediction set `lead` rounds ahead.
+    ///
+    /// # Panics
+    ///
+    /// If `lead` is outside 1..=leads: no set exists there, and no radius would be an honest
+    /// stand-in ([`Calibrator::try_radius`] returns the error instead).
     pub fn radius(&self, lead: usize) -> f64 {
-        self.lead(lead).map_or(0.0, Lead::radius)
+        match self.try_radius(lead) {
+            Ok(r) => r,
+            Err(e) => panic!("Calibrator::radius: {e}"),
+        }
     }
 
-    /// The conformal radius at `lead`, if the window holds enough scores for the level
-    /// (else [`Calibrator::radius`] falls back on the prior).
-    pub fn quantile(&self, lead: usize) -> Option<f64> {
-        self.lead(lead).ok().and_then(Lead::quantile)
+    /// The radius of the prediction set `lead` rounds ahead, or why there is none.
+    pub fn try_radius(&self, lead: usize) -> Result<f64, ConformalError> {
+        self.lead(lead).map(Lead::radius)
     }
 
-    /// The largest score in the window at `lead` (0 when none).
-    pub fn largest(&self, lead: usize) -> f64 {
-        self.lead(lead).map_or(0.0, |l| l.scores.largest())
+    /// The conformal radius at `lead`: `None` while the window holds too few scores for the
+    /// level ([`Calibrator::radius`] then falls back on the prior).
+    pub fn quantile(&self, lead: usize) -> Result<Option<f64>, ConformalError> {
+        self.lead(lead).map(Lead::quantile)
+    }
+
+    /// The largest score in the window at `lead` (`None` while it holds none).
+    pub fn largest(&self, lead: usize) -> Result<Option<f64>, ConformalError> {
+        self.lead(lead).map(|l| l.scores.largest())
     }
 
     /// The radii of leads 1..=leads.
@@ -419,8 +446,11 @@ impl Calibrator {
 impl Lead {
     /// The conformal quantile of the window at level 1 − α_t, or the fallback.
     fn radius(&self) -> f64 {
-        self.quantile()
-            .unwrap_or_else(|| self.prior.max(self.scores.largest()))
+        self.quantile().unwrap_or_else(|| {
+            self.scores
+                .largest()
+                .map_or(self.prior, |largest| self.prior.max(largest))
+        })
     }
 
     /// The ⌈(n + 1)(1 − α_t)⌉-th smallest score, if the window has that many.
@@ -475,7 +505,7 @@ mod tests {
         // Four misses: 0.05 − 4 × 0.5 × 0.95.
         assert!((c.level(1).unwrap() + 1.85).abs() < 1e-12);
         // Level below 0: the whole plane, so the fallback (the prior, above every score).
-        assert_eq!((c.quantile(1), c.radius(1)), (None, 2.0));
+        assert_eq!((c.quantile(1), c.radius(1)), (Ok(None), 2.0));
         for _ in 0..200 {
             c.observe_error(1, 0.0, 1.0).unwrap();
         }
@@ -496,9 +526,9 @@ mod tests {
             c.observe_error(1, s as f64, 0.0).unwrap();
         }
         // 18 scores: too few, the prior (larger than every score).
-        assert_eq!((c.quantile(1), c.radius(1)), (None, 100.0));
+        assert_eq!((c.quantile(1), c.radius(1)), (Ok(None), 100.0));
         c.observe_error(1, 19.0, 0.0).unwrap();
-        assert_eq!((c.quantile(1), c.radius(1)), (Some(19.0), 19.0));
+        assert_eq!((c.quantile(1), c.radius(1)), (Ok(Some(19.0)), 19.0));
         for s in 20..=39 {
             c.observe_error(1, s as f64, 0.0).unwrap();
         }
@@ -510,9 +540,10 @@ mod tests {
     fn fallback_is_the_prior_or_the_largest_score_seen() {
         let mut c = fixed(0.05, 2, 0.5, 0.0, 100);
         assert_eq!(c.radii(), vec![0.5, 0.5]);
+        assert_eq!(c.largest(2), Ok(None));
         c.observe_error(2, 3.0, 0.5).unwrap();
         assert_eq!(c.radii(), vec![0.5, 3.0]);
-        assert_eq!(c.largest(2), 3.0);
+        assert_eq!(c.largest(2), Ok(Some(3.0)));
     }
 
     #[test]
@@ -524,7 +555,7 @@ mod tests {
         // 5 has left: scores 1, 2, 3; rank ⌈4 × 0.5⌉ = 2.
         assert_eq!(c.seen(1), Ok(3));
         assert_eq!(c.radius(1), 2.0);
-        assert_eq!(c.largest(1), 3.0);
+        assert_eq!(c.largest(1), Ok(Some(3.0)));
     }
 
     #[test]
@@ -532,7 +563,15 @@ mod tests {
         let mut c = fixed(0.05, 1, 0.0, 0.0, 10);
         assert_eq!(c.observe(1, [0.0, 0.0], [3.0, 4.0], 5.0), Ok(true));
         assert_eq!(c.observe(1, [0.0, 0.0], [3.0, 4.0], 4.999), Ok(false));
-        assert_eq!(c.largest(1), 5.0);
+        assert_eq!(c.largest(1), Ok(Some(5.0)));
+    }
+
+    #[test]
+    #[should_panic(expected = "lead: must be 1 to 2, got 3")]
+    fn radius_at_a_lead_without_a_set_panics() {
+        Calibrator::new(0.1, 2, &Prior::Proportional { per_lead: 1.0 })
+            .unwrap()
+            .radius(3);
     }
 
     #[test]
@@ -588,7 +627,11 @@ mod tests {
             c.observe(1, [f64::NAN, 0.0], [0.0, 0.0], 1.0),
             Err(ConformalError::Score(_))
         ));
-        assert_eq!(c.radius(3), 0.0);
+        // No set, so no radius: an error, never a number that looks measured.
+        assert_eq!(c.try_radius(3), Err(lead(3)));
+        assert_eq!(c.try_radius(0), Err(lead(0)));
+        assert_eq!((c.quantile(3), c.largest(0)), (Err(lead(3)), Err(lead(0))));
+        assert_eq!(c.try_radius(1), Ok(1.0));
         assert_eq!(c.seen(1), Ok(0));
         assert_eq!(
             ConformalError::Alpha(2.0).to_string(),

@@ -32,7 +32,8 @@ pub enum Class {
     /// The obstacle is sensed for the first time (or again after an absence): no velocity.
     New,
     /// Its last one-round-ahead error was at most the median of the recent one-round-ahead
-    /// errors of all obstacles (the [`Class::New`] ones aside).
+    /// errors of all obstacles (the [`Class::New`] ones aside); before there are any, only an
+    /// exact prediction (error 0) is steady.
     Steady,
     /// Otherwise.
     Unsteady,
@@ -176,10 +177,17 @@ impl PredictionSets {
         if t.age <= 1 {
             return Some(Class::New);
         }
-        let threshold = self.lead_one.median().unwrap_or(0.0);
-        Some(match t.last_error {
-            Some(e) if e <= threshold => Class::Steady,
-            _ => Class::Unsteady,
+        // With no recent errors to take a median of, nothing says what "well predicted" is
+        // yet, but an exact prediction is well predicted by any measure.
+        let steady = match (t.last_error, self.lead_one.median()) {
+            (Some(e), Some(median)) => e <= median,
+            (Some(e), None) => e == 0.0,
+            (None, _) => false,
+        };
+        Some(if steady {
+            Class::Steady
+        } else {
+            Class::Unsteady
         })
     }
 
@@ -192,15 +200,37 @@ impl PredictionSets {
         }
     }
 
-    /// The radius around obstacle `i`'s position predicted now `lead` rounds ahead (0 for no
-    /// such obstacle or lead).
+    /// The radius around obstacle `i`'s position predicted now `lead` rounds ahead.
+    ///
+    /// # Panics
+    ///
+    /// If `i` is not one of the obstacles or `lead` is outside 1..=leads: there is no set, and
+    /// no radius would be an honest stand-in ([`PredictionSets::try_radius`] returns the error
+    /// instead).
     pub fn radius(&self, i: usize, lead: usize) -> f64 {
-        self.class(i)
-            .and_then(|c| self.calibrator(i, c))
-            .map_or(0.0, |c| c.radius(lead))
+        match self.try_radius(i, lead) {
+            Ok(r) => r,
+            Err(e) => panic!("PredictionSets::radius: {e}"),
+        }
+    }
+
+    /// The radius around obstacle `i`'s position predicted now `lead` rounds ahead, or why
+    /// there is none.
+    pub fn try_radius(&self, i: usize, lead: usize) -> Result<f64, ConformalError> {
+        let calibrator = self.class(i).and_then(|c| self.calibrator(i, c));
+        calibrator
+            .ok_or(ConformalError::Obstacle {
+                obstacle: i,
+                obstacles: self.tracks.len(),
+            })?
+            .try_radius(lead)
     }
 
     /// The radii of obstacle `i` at leads 1..=leads.
+    ///
+    /// # Panics
+    ///
+    /// If `i` is not one of the obstacles, as [`PredictionSets::radius`].
     pub fn radii(&self, i: usize) -> Vec<f64> {
         (1..=self.leads).map(|k| self.radius(i, k)).collect()
     }

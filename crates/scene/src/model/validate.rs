@@ -5,7 +5,10 @@ use super::{
     DEFAULT_ROUND, DEFAULT_SPEED, DEFAULT_TIME_LIMIT, DynamicProblem, MotionSpec, Problem,
     Scenario, ScenarioError, v,
 };
-use crate::limits::{MAX_MOVE_PER_ROUND, MAX_ROUNDS, MAX_SAMPLES, MAX_VERTICES, check_numbers};
+use crate::limits::{
+    MAX_BOUND, MAX_MOVE_PER_ROUND, MAX_ROUNDS, MAX_SAMPLES, MAX_SPIN_BOUND, MAX_VERTICES,
+    check_numbers,
+};
 use ppide_geometry::{DVec2, Obstacle, Workspace, World};
 use ppide_motion::MovingObstacle;
 
@@ -111,7 +114,57 @@ impl Scenario {
             radius: problem.radius,
             round,
             time_limit,
+            bounds: self.bounds()?,
         })
+    }
+
+    /// The declared bound of each obstacle: each number finite from 0 to [`MAX_BOUND`] m/s
+    /// or [`MAX_SPIN_BOUND`] rad/s (so a reachable set stays within the scenario limits), a
+    /// spin bound only beside a speed bound.
+    fn bounds(&self) -> Result<Vec<Option<ppide_motion::SpeedBound>>, ScenarioError> {
+        let check = |path: String, v: f64, max: f64| {
+            if v.is_finite() && (0.0..=max).contains(&v) {
+                Ok(v)
+            } else {
+                Err(ScenarioError::Field {
+                    path,
+                    message: format!("must be a number from 0 to {max}"),
+                })
+            }
+        };
+        let needs_speed = |path: String| ScenarioError::Field {
+            path,
+            message: "needs obstacle_speed_bound beside it".into(),
+        };
+        let speed = self
+            .obstacle_speed_bound
+            .map(|s| check("obstacle_speed_bound".into(), s, MAX_BOUND))
+            .transpose()?;
+        let spin = self
+            .obstacle_spin_bound
+            .map(|w| check("obstacle_spin_bound".into(), w, MAX_SPIN_BOUND))
+            .transpose()?;
+        if speed.is_none() && spin.is_some() {
+            return Err(needs_speed("obstacle_spin_bound".into()));
+        }
+        self.obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| {
+                let own = o
+                    .spin_bound
+                    .map(|w| check(format!("obstacles[{i}].spin_bound"), w, MAX_SPIN_BOUND))
+                    .transpose()?;
+                match speed {
+                    None if own.is_some() => Err(needs_speed(format!("obstacles[{i}].spin_bound"))),
+                    None => Ok(None),
+                    Some(speed) => Ok(Some(ppide_motion::SpeedBound {
+                        speed,
+                        spin: own.or(spin),
+                    })),
+                }
+            })
+            .collect()
     }
 
     /// Every obstacle with its motion (bouncing off the workspace walls, present only when the

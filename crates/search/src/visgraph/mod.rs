@@ -45,8 +45,8 @@ use edges::Edges;
 pub use edges::MAX_PREPARED_EDGES;
 use ends::EndShadows;
 use ppide_geometry::{
-    DVec2, Junction, LegProfile, Obstacle, PathFacts, SegmentsMeet, Sides, Wedge, World, dis,
-    segments_meet,
+    DVec2, Junction, LegProfile, Obstacle, Passage, PathFacts, SegmentsMeet, Sides, Wedge, World,
+    dis, segments_meet,
 };
 use std::collections::BinaryHeap;
 
@@ -286,12 +286,12 @@ impl PathFacts for Held<'_> {
         self.world.leg_profile(p, q)
     }
 
-    fn sides(&mut self, i: usize, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Sides {
+    fn passage(&mut self, i: usize, x: DVec2, from: Option<DVec2>, to: Option<DVec2>) -> Passage {
         match self.ids[i] {
             k if k >= 2 => {
-                self.graph.junctions[self.graph.nodes[k - 2].junction as usize].sides(from, to)
+                self.graph.junctions[self.graph.nodes[k - 2].junction as usize].passage(from, to)
             }
-            _ => self.world.junction(x).sides(from, to),
+            _ => self.world.junction(x).passage(from, to),
         }
     }
 }

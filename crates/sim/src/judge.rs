@@ -1,5 +1,5 @@
-//! The collision judge: ground truth in continuous time, on the motion actually executed. The
-//! planner never sees this; it sees only the poses sensed at round boundaries.
+//! The collision judge: ground truth in continuous time, on the motion actually executed. No
+//! controller sees this; it sees only the poses sensed at round boundaries.
 //!
 //! A collision is, for a disc robot, its centre closer to an obstacle than its radius at some
 //! instant; for the paper's point robot (radius 0), the point strictly inside a polygon or

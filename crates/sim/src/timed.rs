@@ -1,7 +1,7 @@
 //! Timed motions of the robot: `(t, position)` samples, linear in between. Candidate motions,
 //! the motion a round executes, and what the judge checks are all timed paths.
 
-use ppide_geometry::{DVec2, Workspace, World};
+use ppide_geometry::{DVec2, Workspace};
 
 /// A piecewise-linear motion in time: samples with non-decreasing times; the robot stands
 /// still where two samples share a position.
@@ -18,9 +18,9 @@ impl TimedPath {
         }
     }
 
-    /// A path from samples (times must not decrease; at least one sample).
+    /// A path from samples (times must not decrease). The harness refuses a motion of fewer
+    /// than two samples ([`crate::check_contract`]); the other methods assume at least one.
     pub fn from_samples(samples: Vec<(f64, DVec2)>) -> TimedPath {
-        debug_assert!(!samples.is_empty());
         TimedPath { samples }
     }
 
@@ -157,40 +157,6 @@ impl TimedPath {
     pub fn inside(&self, ws: &Workspace) -> bool {
         self.samples.iter().all(|s| ws.contains(s.1))
     }
-}
-
-/// The piece of `path` (from its start) of length at most `d`, and whether it ends at the end.
-///
-/// A stop point inside a leg is rounded, and on a leg that slides along an obstacle edge the
-/// rounding can put it a hair inside the obstacle, from where no later plan could start. Such a
-/// point is moved back along the leg (halving its distance from the leg's free start) until
-/// `world`, the world the path was planned in, calls it free.
-pub fn advance(world: &World, path: &[DVec2], d: f64) -> (Vec<DVec2>, bool) {
-    let mut out = vec![path[0]];
-    let mut left = d;
-    for w in path.windows(2) {
-        let len = w[0].distance(w[1]);
-        if len <= left {
-            out.push(w[1]);
-            left -= len;
-        } else {
-            let mut f = left / len;
-            let mut stop = w[0] + (w[1] - w[0]) * f;
-            for _ in 0..64 {
-                if world.point_is_free(stop) {
-                    break;
-                }
-                f *= 0.5;
-                stop = w[0] + (w[1] - w[0]) * f;
-            }
-            if !world.point_is_free(stop) {
-                stop = w[0];
-            }
-            out.push(stop);
-            return (out, false);
-        }
-    }
-    (out, true)
 }
 
 #[cfg(test)]

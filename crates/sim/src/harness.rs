@@ -1,14 +1,18 @@
-//! The simulation harness: asks the controller for each round's motion, executes it, judges it
-//! against the true obstacles, and records the report and the trace.
+//! The simulation harness: senses for the robot, asks the controller for each round's motion,
+//! holds it to the contract, executes it, judges it against the true obstacles, and records
+//! the report and the trace.
 
-use crate::judge::judge;
-use crate::{Controller, Decision, TimedPath, median, optimum_ratio};
-use ppide_geometry::{DVec2, Obstacle};
-use ppide_motion::Pose;
-use ppide_scene::DynamicProblem;
-use ppide_trace::{
-    RunOutcome, RunReport, RunResult, RunSetup, RunTimings, Trace, TraceRound, Violation,
+use crate::judge::{RoundJudgement, judge};
+use crate::sense::Sensor;
+use crate::{
+    Controller, Decision, Mission, Oracle, OracleController, Sensing, TimedPath, View,
+    check_contract, median,
 };
+use ppide_geometry::{DVec2, Obstacle, World, inflate_all};
+use ppide_motion::{MovingObstacle, Pose, Trajectory};
+use ppide_scene::DynamicProblem;
+use ppide_search::{Planner, Visgraph};
+use ppide_trace::{RunOutcome, RunReport, RunResult, RunSetup, RunTimings, Trace, TraceRound};
 
 fn arr(p: DVec2) -> [f64; 2] {
     [p.x, p.y]
@@ -22,72 +26,14 @@ fn pose3(p: &Pose) -> [f64; 3] {
     [p.position.x, p.position.y, p.heading]
 }
 
-/// Relative slack on the speed limit: a motion built at exactly v0 comes out a few ulps faster
-/// after interpolation and clamping into the workspace.
-pub const SPEED_SLACK: f64 = 1e-9;
-
-/// Absolute slack on a move, m: rounding in interpolated positions (a few ulps of coordinates
-/// up to 10⁹ m, `ppide_scene::limits`), so that a sample repeated with a rounded position is
-/// not a jump. Far below anything the judge or a picture could tell apart.
-pub const MOVE_SLACK: f64 = 1e-6;
-
-/// Checks a controller's motion against the harness's contract (the promises of
-/// [`Decision::motion`]): it starts where and when the round does, every sample is finite and
-/// inside the workspace, times never decrease, no move is faster than v0 (a move in zero time
-/// is a jump), and it ends by the round's end. A violation is a failed run, never a silent
-/// correction: a controller bug must neither teleport the robot nor be hidden.
-pub fn check_contract(
-    motion: &TimedPath,
-    round: usize,
-    t: f64,
-    pos: DVec2,
-    problem: &DynamicProblem,
-) -> Result<(), Violation> {
-    let s = motion.samples();
-    if s[0] != (t, pos) {
-        return Err(Violation::StartsElsewhere { round });
-    }
-    for (k, &(time, p)) in s.iter().enumerate() {
-        if !(time.is_finite() && p.is_finite()) {
-            return Err(Violation::NotFinite { round, sample: k });
-        }
-        if !problem.workspace.contains(p) {
-            return Err(Violation::LeavesWorkspace { round, sample: k });
-        }
-    }
-    for (k, w) in s.windows(2).enumerate() {
-        let ((t0, a), (t1, b)) = (w[0], w[1]);
-        let sample = k + 1;
-        if t1 < t0 {
-            return Err(Violation::TimeRunsBackwards { round, sample });
-        }
-        let dt = t1 - t0;
-        let moved = a.distance(b);
-        if moved > problem.speed * dt * (1.0 + SPEED_SLACK) + MOVE_SLACK {
-            return Err(if dt == 0.0 {
-                Violation::Teleport { round, sample }
-            } else {
-                Violation::TooFast {
-                    round,
-                    sample,
-                    speed: moved / dt,
-                    limit: problem.speed,
-                }
-            });
-        }
-    }
-    if motion.end().0 > t + problem.round * (1.0 + SPEED_SLACK) {
-        return Err(Violation::EndsAfterRound { round });
-    }
-    Ok(())
-}
-
-fn empty_report(problem: &DynamicProblem, c: &dyn Controller) -> RunReport {
+fn empty_report(problem: &DynamicProblem, setup: RunSetup, sensing: &Sensing) -> RunReport {
     let at_goal = problem.start == problem.goal;
-    // The report says what was judged: the problem's radius, whatever the controller says.
+    // The report says what was judged and sensed: the problem's radius and the harness's
+    // noise, whatever the controller says (a controller that senses nothing says `None`).
     let setup = RunSetup {
         radius: problem.radius,
-        ..c.setup(problem)
+        sensor_noise: setup.sensor_noise.map(|_| sensing.noise),
+        ..setup
     };
     RunReport {
         setup,
@@ -105,6 +51,9 @@ fn empty_report(problem: &DynamicProblem, c: &dyn Controller) -> RunReport {
             min_clearance: None,
             rounds: 0,
             waits: 0,
+            held_rounds: 0,
+            unguarded_rounds: 0,
+            bound_violations: 0,
             unsafe_rounds: 0,
             swept_fallbacks: 0,
             implausible_predictions: 0,
@@ -127,11 +76,14 @@ struct Tally {
 }
 
 impl Tally {
-    /// Adds one executed round and its judgement.
-    fn add(&mut self, d: &Decision, motion: &TimedPath, verdict: &crate::judge::RoundJudgement) {
+    /// Adds one executed round and its judgement (`held`: the harness held the robot still
+    /// after a motion that ended early).
+    fn add(&mut self, d: &Decision, motion: &TimedPath, verdict: &RoundJudgement, held: bool) {
         let r = &mut self.report.result;
         r.waits += usize::from(motion.is_still() && !r.reached);
+        r.held_rounds += usize::from(held);
         r.unsafe_rounds += usize::from(d.unsafe_round);
+        r.unguarded_rounds += usize::from(d.unguarded_round);
         r.swept_fallbacks += d.swept_fallbacks;
         r.implausible_predictions += d.implausible_predictions;
         r.self_check_failures += usize::from(d.self_check_failed);
@@ -171,9 +123,17 @@ impl Tally {
             time.plan_micros_median = median(&self.plan_times);
             time.round_micros_median = median(&self.round_times);
             time.round_micros_max = self.round_times.last().copied();
+            time.round_micros_p99 = nearest_rank(&self.round_times, 0.99);
         }
         self.report
     }
+}
+
+/// The `q`-quantile of sorted values by nearest rank (the smallest value with at least `q` of
+/// them at or below it); `None` for none.
+fn nearest_rank(sorted: &[f64], q: f64) -> Option<f64> {
+    let rank = (q * sorted.len() as f64).ceil() as usize;
+    sorted.get(rank.clamp(1, sorted.len().max(1)) - 1).copied()
 }
 
 /// The harness's clock: where and when each round starts, from the motions executed so far.
@@ -198,14 +158,25 @@ pub struct RoundClock {
 impl RoundClock {
     /// At t = 0, the robot at the start.
     pub fn new(problem: &DynamicProblem) -> RoundClock {
+        let p = problem;
+        RoundClock::start(p.start, p.goal, p.round, p.time_limit)
+    }
+
+    /// At t = 0, the robot at the mission's start.
+    pub fn of(mission: &Mission) -> RoundClock {
+        let m = mission;
+        RoundClock::start(m.start, m.goal, m.round, m.time_limit)
+    }
+
+    fn start(start: DVec2, goal: DVec2, round: f64, time_limit: f64) -> RoundClock {
         RoundClock {
             index: 0,
             t: 0.0,
-            pos: problem.start,
-            reached: problem.start == problem.goal,
-            round: problem.round,
-            time_limit: problem.time_limit,
-            goal: problem.goal,
+            pos: start,
+            reached: start == goal,
+            round,
+            time_limit,
+            goal,
         }
     }
 
@@ -231,28 +202,75 @@ impl RoundClock {
     }
 }
 
-/// Runs a controller through a problem; with `trace`, also returns every round.
+/// Runs a controller that sees only what the robot senses ([`View`]); with `trace`, also
+/// returns every round.
 ///
-/// Each round the controller's motion is checked against the contract ([`check_contract`]);
-/// a motion that breaks it is not executed, and the run ends there with the outcome
-/// `contract_violation` and the typed reason.
+/// Each round the harness senses the obstacles (with `sensing`'s noise), asks the controller,
+/// and checks its motion against the contract ([`check_contract`]); a motion that breaks it is
+/// not executed, and the run ends there with the outcome `contract_violation` and the typed
+/// reason. A motion that ends early, short of the goal, is executed and the robot held still
+/// for the rest of the round, judged too and counted (`held_rounds`).
+///
+/// The run ends at the goal, at the time limit, or when the simulator finds that the robot can
+/// never arrive: the controller reports no route, nothing in the world can change before the
+/// time limit (every obstacle stands still, none appears or disappears), and the exact
+/// optimum in the true world, grown by the robot's radius, finds no way from where it stands.
+/// That decision is the simulator's, made on the truth; the robot only says it has no route.
 pub fn run_with(
     problem: &DynamicProblem,
+    sensing: &Sensing,
     controller: &mut dyn Controller,
     trace: bool,
 ) -> (RunReport, Option<Trace>) {
+    let mission = Mission::of(problem);
+    let setup = controller.setup(&mission);
+    let mut decide = |view: &View| controller.decide(view);
+    play(problem, &mission, (sensing, setup), trace, &mut decide)
+}
+
+/// As [`run_with`], for a controller that is meant to know the future: each round it gets the
+/// [`Oracle`] (the true motions) beside the view.
+pub fn run_with_oracle(
+    problem: &DynamicProblem,
+    sensing: &Sensing,
+    controller: &mut dyn OracleController,
+    trace: bool,
+) -> (RunReport, Option<Trace>) {
+    let mission = Mission::of(problem);
+    let setup = controller.setup(&mission);
+    let oracle = Oracle::new(&problem.obstacles);
+    let mut decide = |view: &View| controller.decide(view, &oracle);
+    play(problem, &mission, (sensing, setup), trace, &mut decide)
+}
+
+/// The rounds of one run.
+fn play(
+    problem: &DynamicProblem,
+    mission: &Mission,
+    (sensing, setup): (&Sensing, RunSetup),
+    trace: bool,
+    decide: &mut dyn FnMut(&View) -> Decision,
+) -> (RunReport, Option<Trace>) {
     let mut tally = Tally {
-        report: empty_report(problem, controller),
+        report: empty_report(problem, setup, sensing),
         plan_times: Vec::new(),
         round_times: Vec::new(),
     };
+    let mut sensor = Sensor::new(sensing);
     let mut rounds = Vec::new();
-    let mut clock = RoundClock::new(problem);
+    let mut clock = RoundClock::of(mission);
     while clock.running() {
         let (index, t, pos) = (clock.index, clock.t, clock.pos);
         tally.report.result.rounds += 1;
-        let d = controller.decide(problem, t, pos);
-        if let Err(v) = check_contract(&d.motion, index, t, pos, problem) {
+        let sensed = sensor.sense(&problem.obstacles, t);
+        let d = decide(&View {
+            mission,
+            round: index,
+            t,
+            pos,
+            sensed: &sensed,
+        });
+        if let Err(v) = check_contract(&d.motion, index, t, pos, mission) {
             tally.report.result.outcome = RunOutcome::ContractViolation;
             tally.report.result.violation = Some(v);
             if trace {
@@ -261,17 +279,25 @@ pub fn run_with(
             }
             break;
         }
-        let motion = &d.motion;
-        let verdict = judge(&problem.obstacles, motion, problem.radius);
-        let arrival = clock.advance(motion);
+        let (motion, held) = covering(&d.motion, problem.goal, clock.round_end());
+        let verdict = judge(&problem.obstacles, &motion, problem.radius);
+        tally.report.result.bound_violations += bound_violations(problem, t, motion.end().0);
+        let arrival = clock.advance(&motion);
         tally.report.result.reached = clock.reached;
-        tally.add(&d, motion, &verdict);
+        tally.add(&d, &motion, &verdict, held);
         if trace {
-            rounds.push(trace_round(problem, &d, motion, t, pos, verdict.collisions));
+            rounds.push(trace_round(
+                problem,
+                &d,
+                &motion,
+                t,
+                pos,
+                verdict.collisions,
+            ));
         }
         if arrival.is_some() {
             tally.report.result.outcome = RunOutcome::Reached;
-        } else if d.hopeless {
+        } else if d.no_route && never_arrives(problem, clock.t, clock.pos) {
             tally.report.result.outcome = RunOutcome::NoPath;
             break;
         }
@@ -279,6 +305,57 @@ pub fn run_with(
     let report = tally.finish(problem, clock.t);
     let trace = trace.then(|| whole_trace(problem, &report, rounds, clock.pos, clock.t));
     (report, trace)
+}
+
+/// The obstacles present in [t0, t1] whose true motion then breaks the declared bound.
+fn bound_violations(problem: &DynamicProblem, t0: f64, t1: f64) -> usize {
+    problem
+        .obstacles
+        .iter()
+        .zip(&problem.bounds)
+        .filter_map(|(o, b)| Some((o, (*b)?, o.present_during(t0, t1)?)))
+        .filter(|&(o, bound, (a, b))| bound.broken_by(o, a, b))
+        .count()
+}
+
+/// The motion the harness executes: the controller's, and, when it ends before the round
+/// does without arriving, the robot held still where it ended until the round's end (`true`).
+fn covering(motion: &TimedPath, goal: DVec2, round_end: f64) -> (TimedPath, bool) {
+    let short = motion.end().0 < round_end && motion.arrival(goal).is_none();
+    if short {
+        (motion.clone().hold_until(round_end), true)
+    } else {
+        (motion.clone(), false)
+    }
+}
+
+/// Whether the robot, standing at `pos` at `t`, can never arrive: nothing can change from `t`
+/// to the time limit, and in the world as it stands, every obstacle grown by the robot's
+/// radius, the exact optimum finds no way to the goal.
+fn never_arrives(problem: &DynamicProblem, t: f64, pos: DVec2) -> bool {
+    if !problem
+        .obstacles
+        .iter()
+        .all(|o| never_changes(o, t, problem.time_limit))
+    {
+        return false;
+    }
+    Visgraph
+        .plan(&grown_world(problem, t), pos, problem.goal)
+        .is_err()
+}
+
+/// Whether `o` looks the same at every time from `t` to `until`: it stands still and is present
+/// (or absent) throughout. A presence window that opens or closes later is a change: the way
+/// may open then.
+fn never_changes(o: &MovingObstacle, t: f64, until: f64) -> bool {
+    let still = o.motion.spin == 0.0 && o.motion.path == Trajectory::Static;
+    let steady = o.presence().is_none_or(|(a, b)| {
+        let appears = t < a && a <= until;
+        let disappears = t <= b && b < until;
+        !(appears || disappears)
+    });
+    still && steady
 }
 
 /// What the judge says of a planned trajectory executed round by round as [`run_with`] executes
@@ -310,6 +387,27 @@ pub fn judge_plan(problem: &DynamicProblem, plan: &TimedPath) -> PlanVerdict {
         PlanVerdict::Clear
     } else {
         PlanVerdict::Late
+    }
+}
+
+/// The R* of the exact optimum on the t = 0 snapshot, grown by the robot's radius.
+fn optimum_ratio(problem: &DynamicProblem) -> Option<f64> {
+    Visgraph
+        .plan(&grown_world(problem, 0.0), problem.start, problem.goal)
+        .ok()
+        .map(|p| ppide_geometry::ratio(p.length(), problem.start, problem.goal))
+}
+
+/// The true world at `t`, every obstacle grown by the robot's radius.
+fn grown_world(problem: &DynamicProblem, t: f64) -> World {
+    let world = problem.world_at(t);
+    if problem.radius > 0.0 {
+        World::new(
+            problem.workspace,
+            inflate_all(world.obstacles(), problem.radius),
+        )
+    } else {
+        world
     }
 }
 
@@ -401,5 +499,19 @@ fn whole_trace(
         rounds,
         end: arr(end),
         end_time,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nearest_rank;
+
+    #[test]
+    fn the_99th_percentile_is_the_slowest_but_for_one_round_in_a_hundred() {
+        let rounds: Vec<f64> = (1..=200).map(f64::from).collect();
+        assert_eq!(nearest_rank(&rounds, 0.99), Some(198.0));
+        assert_eq!(nearest_rank(&rounds[..50], 0.99), Some(50.0));
+        assert_eq!(nearest_rank(&[7.0], 0.99), Some(7.0));
+        assert_eq!(nearest_rank(&[], 0.99), None);
     }
 }
