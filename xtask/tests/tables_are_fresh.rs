@@ -35,3 +35,32 @@ fn docs_images_are_up_to_date() {
         );
     }
 }
+
+/// docs/dynamic.md says the built-in controllers never end a motion before the round does
+/// (the harness would hold the robot and count `held_rounds`) and never break the contract:
+/// every committed run, the tables' and the crossings', bears it out.
+#[test]
+fn the_built_in_controllers_never_hold_a_round_nor_break_the_contract_in_the_records() {
+    let root = xtask::workspace_root();
+    let mut runs = 0;
+    for dir in ["data/records/tables", "data/records/crossings"] {
+        let mut files: Vec<_> = std::fs::read_dir(root.join(dir))
+            .expect("the committed records")
+            .map(|e| e.expect("a directory entry").path())
+            .collect();
+        files.sort();
+        for file in files {
+            let bytes = std::fs::read(&file).expect("a record file");
+            let text = ppide_records::text(&bytes).expect("gzip text");
+            // The first line is the batch's header.
+            for line in text.lines().skip(1) {
+                let run: serde_json::Value = serde_json::from_str(line).expect("a JSON line");
+                let name = file.display();
+                assert!(run.get("held_rounds").is_none(), "{name}: {line}");
+                assert_ne!(run["outcome"], "contract_violation", "{name}: {line}");
+                runs += 1;
+            }
+        }
+    }
+    assert!(runs > 1000, "only {runs} runs read");
+}

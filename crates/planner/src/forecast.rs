@@ -3,7 +3,7 @@
 use ppide_geometry::DVec2;
 use ppide_motion::{Motion, MovingObstacle, Pose, Track, Trajectory};
 use ppide_predict::{Cv, Last, PredictError, Predictor, PredictorKind, Settings};
-use ppide_sim::Outline;
+use ppide_sim::{Oracle, Outline};
 
 /// Where predictions come from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -114,11 +114,12 @@ impl Forecaster {
 
     /// The predicted poses 1, 2, ..., `steps` rounds ahead (at `t + k round`), per obstacle;
     /// `None` for an obstacle that is not there now (`present`, as sensed: the robot cannot
-    /// know when it will be). The oracle's predictions are the true poses, read from `truth`,
-    /// which only the oracle's loop is given; without it the oracle predicts nothing.
+    /// know when it will be). The oracle's predictions are the true poses, read from the
+    /// [`Oracle`] that only the harness makes and only the oracle's loop is given; without it
+    /// the oracle predicts nothing.
     pub fn predict(
         &mut self,
-        truth: Option<&[MovingObstacle]>,
+        truth: Option<Oracle<'_>>,
         present: &[bool],
         t: f64,
         round: f64,
@@ -129,7 +130,7 @@ impl Forecaster {
                 .iter()
                 .enumerate()
                 .map(|(i, &here)| {
-                    let o = truth?.get(i).filter(|_| here)?;
+                    let o = truth?.obstacles().get(i).filter(|_| here)?;
                     Some((1..=steps).map(|k| o.pose(t + k as f64 * round)).collect())
                 })
                 .collect(),
@@ -214,14 +215,14 @@ impl Forecaster {
     pub fn futures(
         &self,
         outlines: &[Outline],
-        truth: Option<&[MovingObstacle]>,
+        truth: Option<Oracle<'_>>,
         sensed: &[Pose],
         predicted: &[Option<Vec<Pose>>],
         t: f64,
         round: f64,
     ) -> Vec<MovingObstacle> {
         if let (Forecast::Oracle, Some(truth)) = (self.forecast, truth) {
-            return truth.to_vec();
+            return truth.obstacles().to_vec();
         }
         outlines
             .iter()

@@ -117,7 +117,7 @@ impl OracleController for OraclePlanner {
     }
 
     fn decide(&mut self, view: &View, oracle: &Oracle) -> Decision {
-        self.0.decide(view, Some(oracle.obstacles()))
+        self.0.decide(view, Some(*oracle))
     }
 }
 
@@ -145,7 +145,7 @@ struct Loop {
 /// A round's stages' results, gathered for the trace.
 struct Predictions<'a> {
     /// The true motions, for the oracle's loop only (its predictions are them).
-    truth: Option<&'a [MovingObstacle]>,
+    truth: Option<Oracle<'a>>,
     /// The sensed poses; an absent obstacle's is never read (its `ahead` is `None`).
     sensed: Vec<Pose>,
     /// Per obstacle, its predicted poses over the horizon and lookout; `None` for one that does
@@ -286,11 +286,7 @@ impl Loop {
 
     /// Stage 1 and 2: take in the sensed poses, predict them over the horizon (from the truth
     /// only when the loop is the oracle's, given `truth`).
-    fn sense_and_predict<'a>(
-        &mut self,
-        view: &View,
-        truth: Option<&'a [MovingObstacle]>,
-    ) -> Predictions<'a> {
+    fn sense_and_predict<'a>(&mut self, view: &View, truth: Option<Oracle<'a>>) -> Predictions<'a> {
         let (p, t) = (view.mission, view.t);
         if self.round == 0 {
             // The leads measured depend on the round length, known only now.
@@ -616,7 +612,7 @@ impl Loop {
         }
     }
 
-    fn decide(&mut self, view: &View, truth: Option<&[MovingObstacle]>) -> Decision {
+    fn decide(&mut self, view: &View, truth: Option<Oracle>) -> Decision {
         let (p, t, pos) = (view.mission, view.t, view.pos);
         let pred = self.sense_and_predict(view, truth);
         let clock = Instant::now();

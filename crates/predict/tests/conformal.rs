@@ -271,7 +271,8 @@ fn an_absent_obstacle_is_not_scored_and_returns_new() {
     sets.record(0, &[vec![[0.0, 0.0]; 2]], &here).unwrap();
     let t = sets.observe(1, &[[0.0, 0.0]], &here).unwrap();
     assert_eq!((t[0].scored, t[0].covered, t[1].scored), (1, 1, 0));
-    // Steady: predicted exactly (0 ≤ the median of no errors, 0).
+    // Steady: predicted exactly (with no median of earlier errors yet, only an exact
+    // prediction counts as steady).
     assert_eq!(sets.class(0), Some(Class::Steady));
     sets.record(1, &[vec![[0.0, 0.0]; 2]], &here).unwrap();
     // Gone in round 2: nothing scored, its predictions forgotten.

@@ -126,6 +126,24 @@ pub struct View<'a> {
 /// The obstacles' true motions, for the controllers that are meant to know the future (an
 /// oracle predictor, the space-time reference). Only the harness makes one, and only
 /// [`crate::run_with_oracle`] hands it out.
+///
+/// Nothing outside this crate can make one, from a view or from the obstacles themselves:
+///
+/// ```compile_fail
+/// let oracle = ppide_sim::Oracle::new(&[]); // private: only the harness makes one
+/// ```
+///
+/// ```compile_fail
+/// let oracle = ppide_sim::Oracle { obstacles: &[] }; // its field is private too
+/// ```
+///
+/// and a [`View`] holds no oracle, so a [`crate::Controller`] never sees one:
+///
+/// ```compile_fail
+/// fn peek(view: &ppide_sim::View) -> ppide_sim::Oracle<'_> {
+///     view.oracle // a view has no such field
+/// }
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct Oracle<'a> {
     obstacles: &'a [MovingObstacle],

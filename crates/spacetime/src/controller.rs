@@ -11,8 +11,8 @@ use ppide_sim::{
 use serde::Serialize;
 use std::time::Instant;
 
-/// The controller: one per run, the one controller given the whole truth, by its type: it is
-/// built from the [`DynamicProblem`] itself (it plans before the first round, knowing every
+/// The controller: one per run, given the whole truth by its type: it is built from the
+/// [`DynamicProblem`] itself (it plans before the first round, knowing every
 /// obstacle's future) and is an [`OracleController`]. Without a trajectory it stands still and
 /// reports no route (`reached` false at the time limit, or earlier where the simulator finds
 /// the goal can never be reached).
