@@ -16,7 +16,7 @@ use crate::NEED_FLOOR;
 use crate::choose::Needs;
 use ppide_geometry::{DVec2, Obstacle, Workspace, distance_point_segment};
 use ppide_motion::{Motion, MovingObstacle, Pose, Trajectory};
-use ppide_sim::{Mission, TimedPath};
+use ppide_sim::{Mission, ReachableSet, TimedPath};
 use ppide_sipp::Need;
 
 /// Slices per round of the reachable-set check: within a slice the set is taken at its
@@ -156,6 +156,22 @@ impl Guard {
             speed: mission.speed,
             workspace: mission.workspace,
         })
+    }
+
+    /// The reachable sets at the round's end, for the trace: those of the obstacles that may
+    /// move (a mapped one's is its shape, drawn already).
+    pub fn drawn(&self) -> Vec<ReachableSet> {
+        self.sets
+            .iter()
+            .filter(|s| s.speed > 0.0 || s.spin > 0.0)
+            .map(|s| ReachableSet {
+                obstacle: s.index,
+                shape: s.shape.clone(),
+                centre: s.centre,
+                grow: s.speed * self.round,
+                turn: s.spin * self.round,
+            })
+            .collect()
     }
 
     /// Whether `m` keeps out of every reachable set over its whole span.

@@ -597,6 +597,7 @@ impl Loop {
             } else {
                 Vec::new()
             },
+            reachable: Vec::new(),
         }
     }
 
@@ -633,7 +634,7 @@ impl Loop {
         let plan = self.plan(&world, pos, p.goal);
         let self_check_failed = plan.as_ref().is_some_and(|pl| pl.self_check_failed);
         let plan_micros = clock.elapsed().as_secs_f64() * 1e6;
-        let mut unguarded_round = false;
+        let (mut unguarded_round, mut reachable) = (false, Vec::new());
         let (motion, unsafe_round) = match self.cfg.safety {
             Safety::Receding | Safety::Guarded => {
                 // Exact prediction needs no bound: the oracle's loop is the receding one.
@@ -641,6 +642,7 @@ impl Loop {
                 let (m, u, g) =
                     self.receding_motion(p, (&pred, guard.as_ref()), &world, plan.as_ref(), t, pos);
                 unguarded_round = g;
+                reachable = guard.as_ref().map(Guard::drawn).unwrap_or_default();
                 (m, u)
             }
             Safety::Timed => {
@@ -666,7 +668,10 @@ impl Loop {
         }
         self.round += 1;
         Decision {
-            record: self.round_record(p, &pred, (&growth, &world), plan.as_ref()),
+            record: RoundRecord {
+                reachable,
+                ..self.round_record(p, &pred, (&growth, &world), plan.as_ref())
+            },
             no_route: plan.is_none(),
             motion,
             plan_micros,

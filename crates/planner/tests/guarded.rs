@@ -3,6 +3,7 @@
 //! guarantee's preconditions hold (obstacles within their bound, slower than the robot, few
 //! enough that a way out exists). The property test makes the prediction deliberately wrong.
 
+use ppide_geometry::{DVec2, Obstacle, Polygon};
 use ppide_planner::{Forecast, Safety, SimConfig, run};
 use ppide_predict::{PredictorKind, Settings};
 use ppide_scene::strategy::config;
@@ -176,4 +177,41 @@ fn with_exact_prediction_an_overtaking_block_is_let_pass_from_the_lay_by() {
     assert!(r.reached && r.collisions == 0, "{r:?}");
     assert!(r.min_clearance.unwrap() > 0.0);
     assert!(r.travel_time > 16.0 && r.travel_time < 20.0, "{r:?}");
+}
+
+/// The trace's reachable sets are what physics allows, no less: an obstacle within its bound
+/// is inside its set at the round's end (every true vertex within `grow` of the sensed shape;
+/// the scene declares no turning, so there is none to draw).
+#[test]
+fn the_traced_reachable_sets_hold_each_obstacle_at_the_rounds_end() {
+    let problem = patrolled(
+        &[
+            (2.0, [25.0, 25.0], vec![[25.0, 10.0], [25.0, 40.0]], 2.4),
+            (3.0, [15.0, 30.0], vec![[15.0, 30.0], [35.0, 20.0]], 1.0),
+        ],
+        0.5,
+    );
+    let (report, trace) = run(&problem, &guarded(LAST), true);
+    let trace = trace.expect("a trace");
+    assert_eq!(report.result.bound_violations, 0);
+    let mut checked = 0;
+    for (now, next) in trace.rounds.iter().zip(&trace.rounds[1..]) {
+        for s in &now.reachable {
+            assert_eq!(s.turn, 0.0);
+            let vertices = s.vertices.iter().map(|&[x, y]| DVec2::new(x, y)).collect();
+            let shape = Obstacle::Polygon(Polygon::new(vertices).expect("a square"));
+            for &[x, y] in &next.obstacles[s.obstacle] {
+                let v = DVec2::new(x, y);
+                let d = shape.distance_to_segment(v, v);
+                assert!(
+                    d <= s.grow * (1.0 + 1e-9),
+                    "t = {}: {d} > {}",
+                    now.t,
+                    s.grow
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 20, "only {checked} sets checked");
 }

@@ -12,7 +12,9 @@ use ppide_geometry::{DVec2, Obstacle, World, inflate_all};
 use ppide_motion::{MovingObstacle, Pose, Trajectory};
 use ppide_scene::DynamicProblem;
 use ppide_search::{Planner, Visgraph};
-use ppide_trace::{RunOutcome, RunReport, RunResult, RunSetup, RunTimings, Trace, TraceRound};
+use ppide_trace::{
+    RunOutcome, RunReport, RunResult, RunSetup, RunTimings, Trace, TraceReachable, TraceRound,
+};
 
 fn arr(p: DVec2) -> [f64; 2] {
     [p.x, p.y]
@@ -458,6 +460,18 @@ fn trace_round(
             .sets
             .iter()
             .map(|s| s.iter().map(|(p, r)| [p.x, p.y, *r]).collect())
+            .collect(),
+        reachable: d
+            .record
+            .reachable
+            .iter()
+            .map(|r| TraceReachable {
+                obstacle: r.obstacle,
+                vertices: verts(&r.shape),
+                centre: arr(r.centre),
+                grow: r.grow,
+                turn: r.turn,
+            })
             .collect(),
         executed: motion
             .samples()

@@ -75,7 +75,8 @@ pub use contract::{MAX_MOTION_SAMPLES, MOVE_SLACK, SPEED_SLACK, check_contract};
 pub use harness::{PlanVerdict, RoundClock, judge_plan, run_with, run_with_oracle};
 pub use judge::{Collision, SUBSTEP_MOVE};
 pub use ppide_trace::{
-    RunOutcome, RunReport, RunResult, RunSetup, RunTimings, Safety, Trace, TraceRound, Violation,
+    RunOutcome, RunReport, RunResult, RunSetup, RunTimings, Safety, Trace, TraceReachable,
+    TraceRound, Violation,
 };
 pub use sense::Sensing;
 pub use timed::TimedPath;
@@ -101,6 +102,26 @@ pub struct RoundRecord {
     /// point and the clearance held beyond radius and margin, m. Empty when it has none; empty
     /// for an absent obstacle.
     pub sets: Vec<Vec<(DVec2, f64)>>,
+    /// The reachable sets the committed motion was kept out of (the guarded mode's), at the
+    /// round's end; empty in the other modes and for obstacles that never move.
+    pub reachable: Vec<ReachableSet>,
+}
+
+/// Where an obstacle can be by some time under its declared bound: its shape as sensed,
+/// turned about `centre` by up to `turn` either way, grown by `grow` (a drawing of what the
+/// guarded mode checks, for the trace).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReachableSet {
+    /// The obstacle's index.
+    pub obstacle: usize,
+    /// Its shape where it was sensed.
+    pub shape: Obstacle,
+    /// The point it may turn about (its sensed reference point).
+    pub centre: DVec2,
+    /// How far every point of the turned shape may have moved, m.
+    pub grow: f64,
+    /// How far it may have turned either way, rad.
+    pub turn: f64,
 }
 
 /// One round's decision.

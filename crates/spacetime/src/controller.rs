@@ -93,6 +93,7 @@ impl OracleController for Reference {
                 path,
                 planned: Vec::new(),
                 sets: Vec::new(),
+                reachable: Vec::new(),
             },
             no_route: self.outcome.is_err(),
             plan_micros: micros,

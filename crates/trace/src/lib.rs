@@ -333,6 +333,10 @@ pub struct TraceRound {
     /// beyond the robot's radius and the margin, m (absent in the other modes).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub sets: Vec<Vec<[f64; 3]>>,
+    /// The guarded mode's reachable sets at the round's end, which the committed motion was
+    /// kept out of (absent in the other modes; obstacles that never move have none).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub reachable: Vec<TraceReachable>,
     /// The robot's motion in this round as executed: `[t, x, y]` samples, linear between, from
     /// the round's start to its end (or to the arrival). This is what the judge checks.
     pub executed: Vec<[f64; 3]>,
@@ -344,6 +348,23 @@ pub struct TraceRound {
     /// enters or after it leaves); their poses are not drawn.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub absent: Vec<usize>,
+}
+
+/// One obstacle's reachable set in a [`TraceRound`]: its sensed shape turned about `centre` by
+/// up to `turn` radians either way, grown by `grow` metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TraceReachable {
+    /// The obstacle's index.
+    pub obstacle: usize,
+    /// Its vertices as sensed (2 for a segment).
+    pub vertices: Vec<[f64; 2]>,
+    /// The point it may turn about.
+    pub centre: [f64; 2],
+    /// How far every point of the turned shape may have moved, m.
+    pub grow: f64,
+    /// How far it may have turned either way, rad.
+    pub turn: f64,
 }
 
 /// A whole run, round by round.

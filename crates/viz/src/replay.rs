@@ -88,6 +88,7 @@ fn check_round(k: usize, r: &ppide_trace::TraceRound, n: usize) -> Result<(), Tr
             "rounds[{k}].sets has a negative or undefined radius"
         )));
     }
+    check_reachable(k, &r.reachable, n)?;
     if r.executed.is_empty() {
         return Err(TraceError::Inconsistent(format!(
             "rounds[{k}].executed is empty"
@@ -105,6 +106,41 @@ fn check_round(k: usize, r: &ppide_trace::TraceRound, n: usize) -> Result<(), Tr
         return Err(TraceError::Inconsistent(format!(
             "rounds[{k}] has a non-finite number"
         )));
+    }
+    Ok(())
+}
+
+/// Round `k`'s reachable sets: of obstacles that exist, with a shape, finite numbers and
+/// growths and turns that are not negative.
+fn check_reachable(
+    k: usize,
+    sets: &[ppide_trace::TraceReachable],
+    n: usize,
+) -> Result<(), TraceError> {
+    for (j, s) in sets.iter().enumerate() {
+        let bad = if s.obstacle >= n {
+            Some(format!("obstacle {} of {n}", s.obstacle))
+        } else if s.vertices.len() < 2 {
+            Some("fewer than 2 vertices".to_string())
+        } else if !(s.grow >= 0.0 && s.turn >= 0.0) {
+            Some("a negative or undefined growth or turn".to_string())
+        } else if !s
+            .vertices
+            .iter()
+            .flatten()
+            .chain(&s.centre)
+            .chain([&s.grow, &s.turn])
+            .all(|v| v.is_finite())
+        {
+            Some("a non-finite number".to_string())
+        } else {
+            None
+        };
+        if let Some(why) = bad {
+            return Err(TraceError::Inconsistent(format!(
+                "rounds[{k}].reachable[{j}] has {why}"
+            )));
+        }
     }
     Ok(())
 }
@@ -419,6 +455,10 @@ struct ReplayRound<'a> {
     plt: Cm,
     /// The prediction sets: per obstacle, x, y and r for each lead.
     ps: Vec<Cm>,
+    /// The reachable sets (guarded mode): each its obstacle, its vertices, its centre, its
+    /// growth and its turn either way.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    rs: Vec<ReplayReachable>,
     /// The executed motion's points.
     x: Cm,
     /// Their times.
@@ -429,6 +469,16 @@ struct ReplayRound<'a> {
     c: usize,
     /// Absent obstacles.
     a: &'a [usize],
+}
+
+/// One reachable set of the replay's data.
+#[derive(Serialize)]
+struct ReplayReachable {
+    o: usize,
+    v: Cm,
+    c: Cm,
+    g: Num,
+    w: Num,
 }
 
 /// The replay's data for a trace, as JSON.
@@ -478,6 +528,17 @@ fn replay_data(trace: &Trace, f: &Frame, outcome: String) -> String {
                     .iter()
                     .map(|s| Cm::of(s.iter().flatten().copied()))
                     .collect(),
+                rs: r
+                    .reachable
+                    .iter()
+                    .map(|s| ReplayReachable {
+                        o: s.obstacle,
+                        v: Cm::of(s.vertices.iter().flatten().copied()),
+                        c: Cm::of(s.centre),
+                        g: Num(s.grow),
+                        w: Num(s.turn),
+                    })
+                    .collect(),
                 x: Cm::of(r.executed.iter().flat_map(|s| [s[1], s[2]])),
                 xt: Cm::of(r.executed.iter().map(|s| s[0])),
                 w: u8::from(r.waited),
@@ -502,7 +563,10 @@ fn replay_svg(trace: &Trace, f: &Frame) -> String {
         f.height()
     );
     axes(&mut svg, f);
-    let _ = write!(svg, r#"<g id="regions"></g><g id="sets"></g>"#);
+    let _ = write!(
+        svg,
+        r#"<g id="regions"></g><g id="reachable"></g><g id="sets"></g>"#
+    );
     for (i, &seg) in trace.segments.iter().enumerate() {
         if seg {
             let _ = write!(
@@ -602,6 +666,14 @@ pub fn replay_html(
         )
     } else {
         swept_key.to_string()
+    };
+    let swept_key = if trace.rounds.iter().any(|r| !r.reachable.is_empty()) {
+        format!(
+            "{swept_key}{}",
+            r#"<span style="color:#D55E00">▩ reachable sets at the round's end, which the committed motion keeps out of (guarded mode; a turning one drawn as turned copies)</span>"#
+        )
+    } else {
+        swept_key
     };
     let robot_key = if trace.setup.radius > 0.0 {
         format!("● robot (a disc of radius {} m)", trace.setup.radius)

@@ -82,7 +82,11 @@ fn plan_svg_of_the_small_scene_matches_the_golden_file() {
 }
 
 fn default_run(safety: Safety) -> (ppide_sim::RunReport, Trace) {
-    let s = Scenario::from_json(include_str!("../../cli/src/default_dynamic.json")).unwrap();
+    default_run_in(include_str!("../../cli/src/default_dynamic.json"), safety)
+}
+
+fn default_run_in(json: &str, safety: Safety) -> (ppide_sim::RunReport, Trace) {
+    let s = Scenario::from_json(json).unwrap();
     let p = s.validate_dynamic().unwrap();
     let cfg = SimConfig::ppide(Forecast::Predictor(
         ppide_predict::PredictorKind::Ar,
@@ -297,6 +301,38 @@ fn a_receding_replay_draws_the_planned_trajectory_and_the_sets_and_refuses_bad_s
     assert!(check_trace(&trace, None).is_err());
 }
 
+#[test]
+fn a_guarded_replay_draws_the_reachable_sets_and_refuses_bad_ones() {
+    let receding = replay_html("x", &default_trace(Safety::Receding), None).unwrap();
+    assert!(!receding.contains("\"rs\":") && !receding.contains("▩ reachable sets"));
+    // The default scene with a declared bound (it declares none: guarded would be receding).
+    let mut scene: serde_json::Value =
+        serde_json::from_str(include_str!("../../cli/src/default_dynamic.json")).unwrap();
+    scene["obstacle_speed_bound"] = 2.0.into();
+    let (_, mut trace) = default_run_in(&scene.to_string(), Safety::Guarded);
+    let html = replay_html("x", &trace, None).unwrap();
+    assert!(
+        html.contains("reachable sets at the round's end") && html.contains(r#"id="reachable""#)
+    );
+    assert!(html.contains("\"rs\":[{\"o\":"));
+    let k = trace
+        .rounds
+        .iter()
+        .position(|r| !r.reachable.is_empty())
+        .expect("a round with reachable sets");
+    trace.rounds[k].reachable[0].grow = -1.0;
+    assert_eq!(
+        check_trace(&trace, None).unwrap_err().to_string(),
+        format!("trace: rounds[{k}].reachable[0] has a negative or undefined growth or turn")
+    );
+    trace.rounds[k].reachable[0].grow = 1.0;
+    trace.rounds[k].reachable[0].obstacle = trace.shapes.len();
+    assert!(check_trace(&trace, None).is_err());
+    trace.rounds[k].reachable[0].obstacle = 0;
+    trace.rounds[k].reachable[0].centre[1] = f64::INFINITY;
+    assert!(check_trace(&trace, None).is_err());
+}
+
 /// 500 rounds of 50 moving obstacles, swept regions included, stay under 5 MB.
 #[test]
 fn a_long_replay_stays_small() {
@@ -324,6 +360,7 @@ fn a_long_replay_stays_small() {
                 path: vec![[1.0, 2.0], [30.0, 40.0], [95.0, 50.0]],
                 planned: Vec::new(),
                 sets: Vec::new(),
+                reachable: Vec::new(),
                 executed: vec![
                     [t, 5.0 + 0.18 * t, 50.0],
                     [t + 0.4, 5.5 + 0.18 * t, 50.5],
