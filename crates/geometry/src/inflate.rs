@@ -72,18 +72,6 @@ fn grow_convex(points: &[DVec2], delta: f64) -> Option<Obstacle> {
     Polygon::hull_of(all).map(Obstacle::Polygon)
 }
 
-/// Whether a polygon is convex (every turn left or straight, in its own orientation).
-fn is_convex(poly: &Polygon) -> bool {
-    let v = poly.vertices();
-    let n = v.len();
-    let want = if poly.is_ccw() {
-        Ordering::Less
-    } else {
-        Ordering::Greater
-    };
-    (0..n).all(|i| orient(v[i], v[(i + 1) % n], v[(i + 2) % n]) != want)
-}
-
 /// The obstacle grown by `delta` metres, as one or more overlapping polygons that together
 /// cover every point within `delta` of it. `delta <= 0` (or not finite) leaves it as it is.
 pub fn inflate(o: &Obstacle, delta: f64) -> Vec<Obstacle> {
@@ -92,7 +80,7 @@ pub fn inflate(o: &Obstacle, delta: f64) -> Vec<Obstacle> {
     }
     let pieces: Vec<Vec<DVec2>> = match o {
         Obstacle::Segment(s) => vec![s.ends().to_vec()],
-        Obstacle::Polygon(p) if is_convex(p) => vec![p.vertices().to_vec()],
+        Obstacle::Polygon(p) if p.is_convex() => vec![p.vertices().to_vec()],
         Obstacle::Polygon(p) => triangles(p),
     };
     let grown: Vec<Obstacle> = pieces

@@ -147,6 +147,9 @@ impl Segment {
 pub struct Polygon {
     vertices: Vec<DVec2>,
     ccw: bool,
+    /// Every turn bends one way (or goes straight): a function of the vertices alone, kept
+    /// because [`Polygon::locate`] is the inner loop of every junction on such a polygon.
+    convex: bool,
 }
 
 impl Polygon {
@@ -197,7 +200,12 @@ impl Polygon {
             }
         }
         let ccw = is_ccw(&vertices);
-        Ok(Polygon { vertices, ccw })
+        let convex = turns_one_way(&vertices, ccw);
+        Ok(Polygon {
+            vertices,
+            ccw,
+            convex,
+        })
     }
 
     /// The convex hull of `points` as a polygon, or `None` when the points are collinear
@@ -208,9 +216,11 @@ impl Polygon {
         if vertices.len() < 3 {
             return None;
         }
+        let convex = turns_one_way(&vertices, true);
         Some(Polygon {
             vertices,
             ccw: true,
+            convex,
         })
     }
 
@@ -268,6 +278,14 @@ impl Polygon {
 
     /// Where `x` lies relative to the polygon, decided exactly (winding number on orient2d).
     pub fn locate(&self, x: DVec2) -> Location {
+        if self.convex {
+            return self.locate_convex(x);
+        }
+        self.locate_winding(x)
+    }
+
+    /// [`Polygon::locate`] for any simple polygon, by the winding number.
+    fn locate_winding(&self, x: DVec2) -> Location {
         let n = self.vertices.len();
         let mut winding = 0i32;
         for i in 0..n {
@@ -291,6 +309,36 @@ impl Polygon {
         }
     }
 
+    /// [`Polygon::locate`] for a convex polygon, the same answer from one orientation a
+    /// vertex, stopping at the first edge with `x` strictly outside it: with none, `x` lies in
+    /// the closed polygon, where the line of an edge meets only the boundary.
+    fn locate_convex(&self, x: DVec2) -> Location {
+        let outside = if self.ccw {
+            Ordering::Less
+        } else {
+            Ordering::Greater
+        };
+        let n = self.vertices.len();
+        let mut on_a_line = false;
+        for i in 0..n {
+            let o = orient(self.vertices[i], self.vertices[(i + 1) % n], x);
+            if o == outside {
+                return Location::Outside;
+            }
+            on_a_line |= o == Ordering::Equal;
+        }
+        if on_a_line {
+            Location::Boundary
+        } else {
+            Location::Inside
+        }
+    }
+
+    /// Whether every turn bends the same way (or goes straight).
+    pub fn is_convex(&self) -> bool {
+        self.convex
+    }
+
     /// This polygon moved rigidly: rotated by `angle` about `pivot`, then translated by
     /// `shift`.
     ///
@@ -306,7 +354,12 @@ impl Polygon {
             .map(|&v| rigid(v, pivot, angle, shift))
             .collect();
         let ccw = is_ccw(&vertices);
-        Polygon { vertices, ccw }
+        let convex = turns_one_way(&vertices, ccw);
+        Polygon {
+            vertices,
+            ccw,
+            convex,
+        }
     }
 
     /// The centroid of the enclosed area (the reference point for rigid motion). A polygon so
@@ -343,6 +396,18 @@ impl Polygon {
 ///
 /// The lowest (then leftmost) vertex is convex, so its turn gives the orientation exactly; if
 /// rounding has made that turn collinear, the sign of the shoelace area decides.
+/// Whether no turn of `vertices` bends against the orientation (`ccw` or not); a simple
+/// polygon that passes is convex.
+fn turns_one_way(vertices: &[DVec2], ccw: bool) -> bool {
+    let against = if ccw {
+        Ordering::Less
+    } else {
+        Ordering::Greater
+    };
+    let n = vertices.len();
+    (0..n).all(|i| orient(vertices[i], vertices[(i + 1) % n], vertices[(i + 2) % n]) != against)
+}
+
 fn is_ccw(vertices: &[DVec2]) -> bool {
     let n = vertices.len();
     let lo = (0..n)
@@ -547,6 +612,41 @@ mod tests {
 
     fn pts(v: &[(f64, f64)]) -> Vec<DVec2> {
         v.iter().map(|&(x, y)| DVec2::new(x, y)).collect()
+    }
+
+    /// The convex shortcut of `locate` answers what the winding number answers, on the
+    /// boundary (vertices, edge points, collinear runs) and off it, for either orientation,
+    /// moved polygons included; and a non-convex polygon is never taken for convex.
+    #[test]
+    fn locate_on_a_convex_polygon_is_the_winding_numbers_answer() {
+        let lattice = |k: i32| (-2 * k..=2 * k).map(move |i| f64::from(i) * 0.5);
+        let shapes = [
+            pts(&[(0., 0.), (4., 0.), (4., 3.), (0., 3.)]),
+            pts(&[(0., 0.), (0., 3.), (4., 3.), (4., 0.)]),
+            pts(&[(0., 0.), (2., 0.), (4., 0.), (4., 2.), (2., 4.), (0., 2.)]),
+            pts(&[(1., -2.), (3., 1.), (-1., 3.), (-3., 0.5)]),
+            pts(&[(-3., -3.), (3., -1.), (0., 3.)]),
+        ];
+        let mut checked = 0;
+        for vs in shapes {
+            let p = Polygon::new(vs).unwrap();
+            assert!(p.is_convex());
+            let moved = p.moved(DVec2::new(0.5, 0.5), 0.3, DVec2::new(1.0, -0.5));
+            let hull = Polygon::hull_of(p.vertices().to_vec()).unwrap();
+            for q in [&p, &moved, &hull] {
+                assert!(q.is_convex());
+                for x in lattice(5) {
+                    for y in lattice(5) {
+                        let at = DVec2::new(x, y);
+                        assert_eq!(q.locate(at), q.locate_winding(at), "{at} in {q:?}");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 5000);
+        let notched = Polygon::new(pts(&[(0., 0.), (4., 0.), (2., 1.), (4., 4.), (0., 4.)]));
+        assert!(!notched.unwrap().is_convex());
     }
 
     /// `rigid` rotates with glam's `from_angle(a).rotate(d)`: the same products in the same

@@ -137,19 +137,23 @@ impl World {
     /// The free wedges around `x`, from every obstacle touching it and the workspace wall.
     pub fn junction(&self, x: DVec2) -> Junction {
         let mut contacts = ContactList::new();
-        let solid = self.all_contacts_at(x, &mut contacts) || !self.workspace.contains(x);
+        // Strictly inside an obstacle nothing is free: the other contacts are not needed.
+        let solid = self.all_contacts_at(x, &mut contacts, true) || !self.workspace.contains(x);
         self.workspace_contacts(x, &mut contacts);
         Junction::new(x, &contacts, solid)
     }
 
     /// Records the contacts of every obstacle at `x`; returns true when `x` is strictly inside
-    /// one of them.
-    fn all_contacts_at(&self, x: DVec2, out: &mut ContactList) -> bool {
+    /// one of them, at once when `until_solid` (the contacts then stop there).
+    fn all_contacts_at(&self, x: DVec2, out: &mut ContactList, until_solid: bool) -> bool {
         let mut solid = false;
         let Some(g) = &self.grid else {
             for (i, b) in self.boxes.iter().enumerate() {
-                if b.contains(x) {
-                    solid |= self.contacts_at(i, x, out);
+                if b.contains(x) && self.contacts_at(i, x, out) {
+                    solid = true;
+                    if until_solid {
+                        return true;
+                    }
                 }
             }
             return solid;
@@ -168,7 +172,12 @@ impl World {
         near.sort_unstable();
         near.dedup();
         for i in near {
-            solid |= self.contacts_at(i as usize, x, out);
+            if self.contacts_at(i as usize, x, out) {
+                solid = true;
+                if until_solid {
+                    return true;
+                }
+            }
         }
         solid
     }

@@ -275,7 +275,7 @@ impl World {
             let mut contacts = ContactList::new();
             match only {
                 Only::All => {
-                    self.all_contacts_at(x, &mut contacts);
+                    self.all_contacts_at(x, &mut contacts, false);
                 }
                 Only::One(i) => {
                     if self.boxes[i].contains(x) {
