@@ -28,9 +28,11 @@
 //! exact form (classes, y-up coordinates, a scale bar, attributes the replay updates in place)
 //! matters more than a plotting crate's general axes, and it keeps the dependency list short.
 
+mod check;
 pub mod plot;
 mod replay;
 mod svg;
 
-pub use replay::{TraceError, TraceScenario, check_trace, outcome_text, replay_html, strip_svg};
+pub use check::{TraceError, TraceScenario, check_trace};
+pub use replay::{outcome_text, replay_html, strip_svg};
 pub use svg::{DiscRobot, Frame, PALETTE, PlannedPath, disc_plan_svg, plan_svg};
