@@ -81,7 +81,6 @@ impl OracleController for Reference {
             Err(_) => (TimedPath::wait(pos, t, end), Vec::new()),
         };
         Decision {
-            motion,
             record: RoundRecord {
                 // It knows the future: its "prediction" is the truth.
                 predicted_poses: oracle
@@ -89,21 +88,13 @@ impl OracleController for Reference {
                     .iter()
                     .map(|o| o.present_at(t).then(|| o.pose(end)))
                     .collect(),
-                regions: None,
                 path,
-                planned: Vec::new(),
-                sets: Vec::new(),
-                reachable: Vec::new(),
+                ..RoundRecord::default()
             },
             no_route: self.outcome.is_err(),
             plan_micros: micros,
             round_micros: micros,
-            predict_micros: 0.0,
-            swept_fallbacks: 0,
-            implausible_predictions: 0,
-            unsafe_round: false,
-            unguarded_round: false,
-            self_check_failed: false,
+            ..Decision::moving(motion)
         }
     }
 }
