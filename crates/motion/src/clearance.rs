@@ -74,7 +74,19 @@ pub fn check(o: &MovingObstacle, a: DVec2, b: DVec2, t0: f64, t1: f64, c: &Check
             substeps: 0,
         };
     };
-    let far = sweep.lower_bound();
+    // The broad phase bounds the true distance, but where the obstacle does not translate
+    // uniformly the chords measured below stand within `step` of the true relative path, and
+    // a conservative check subtracts `step` again: the bound must clear both to stand for what
+    // measuring them gives (found at 100,000 cases: a conservative chord below `need` that
+    // the bound had declared clear).
+    let margin = if o.uniform_on(t0, t1) {
+        0.0
+    } else if c.conservative {
+        2.0 * c.step
+    } else {
+        c.step
+    };
+    let far = sweep.lower_bound() - margin;
     if far >= c.cap.max(c.need) {
         return Clearance {
             min: far,

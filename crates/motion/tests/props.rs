@@ -115,3 +115,48 @@ fn a_far_spinning_vertex_is_measured_only_when_it_comes_near() {
         "{fast:?} against {exact:?}"
     );
 }
+
+/// The case `cargo xtask proptest --cases 100000` found (seed 20261224): a spinning segment
+/// whose broad-phase bound cleared `need` while the first conservative chord, `step` below the
+/// true distance, did not. The capped check must answer as the measured one does.
+#[test]
+fn broad_phase_clear_of_need_but_a_conservative_chord_is_not() {
+    let ends = [
+        DVec2::new(1.7835098136777592, 22.35738429673834),
+        DVec2::new(0.0, 19.773305805785412),
+    ];
+    let motion = Motion::new(Trajectory::Linear {
+        velocity: DVec2::new(0.6485578939126734, -1.9075886865315568),
+    })
+    .with_spin(0.590717358561663);
+    let o = MovingObstacle::new(
+        Obstacle::Segment(Segment::new(ends[0], ends[1]).unwrap()),
+        motion,
+    );
+    let (a, b) = (
+        DVec2::new(9.067831239364878, 0.0),
+        DVec2::new(3.912241159573569, 14.490997756804948),
+    );
+    let (t0, t1) = (2.0349844278830354, 2.0349844278830354 + 0.1191815300754892);
+    let all = Check {
+        need: 1.0336005766067338,
+        cap: f64::INFINITY,
+        step: 0.4196637653931415,
+        conservative: true,
+    };
+    let exact = check(&o, a, b, t0, t1, &all);
+    let fast = check(
+        &o,
+        a,
+        b,
+        t0,
+        t1,
+        &Check {
+            cap: all.need,
+            ..all
+        },
+    );
+    assert_eq!(exact.first_below, Some(t0));
+    assert_eq!(fast.first_below, exact.first_below);
+    assert_eq!(fast.min, exact.min);
+}
